@@ -1,0 +1,63 @@
+#include "tacit/agent/agent_core.hpp"
+
+#include <cmath>
+
+namespace tacit::agent {
+
+namespace {
+std::uint64_t fnv1a(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+}  // namespace
+
+AgentConfig AgentConfig::load(const std::string& path) {
+  const ConfigNode root = ConfigNode::load_file(path);
+  root.expect_only({"controller", "placeholder", "localization", "world_model"});
+  AgentConfig c;
+  c.file = path;
+  c.controller = arbiter::PlaceholderParams::from_config(root);
+  if (auto n = root.maybe_child("localization")) {
+    c.localization = localization::ParticleFilterParams::from_config(*n);
+  }
+  if (auto n = root.maybe_child("world_model")) {
+    c.world_model = world_model::WorldModelParams::from_config(*n);
+  }
+  return c;
+}
+
+AgentCore::AgentCore(std::string robot_id, Team team, const FieldModel& field,
+                     const AgentConfig& config)
+    : robot_id_(robot_id),
+      config_(config),
+      filter_(field, config.localization),
+      world_(std::move(robot_id), team, field, config.world_model),
+      controller_(config.controller) {
+  filter_.reset_uniform();
+  estimate_ = filter_.estimate();
+}
+
+void AgentCore::start_episode(std::uint64_t episode_seed) {
+  localization::ParticleFilterParams p = config_.localization;
+  // Each robot draws its own stream from the episode's seed: an episode replays alone.
+  p.seed = episode_seed ^ fnv1a(robot_id_);
+  filter_ = localization::ParticleFilter(world_.field(), p);
+  filter_.reset_uniform();
+  estimate_ = filter_.estimate();
+  world_ = world_model::WorldModel(world_.self_id(), world_.team(), world_.field(),
+                                   config_.world_model);
+}
+
+arbiter::Decision AgentCore::step(const Perception& perception) {
+  filter_.predict(perception.odometry);
+  filter_.correct(perception.landmarks);
+  estimate_ = filter_.estimate();
+  const double sigma = std::sqrt(std::max(0.0, estimate_.covariance(0, 0) + estimate_.covariance(1, 1)));
+  world_.update_self(perception.stamp_s, estimate_.pose, sigma, perception.holding_ball,
+                     perception.objects);
+  world_.expire(perception.stamp_s);
+  return controller_.decide(world_);
+}
+
+}  // namespace tacit::agent

@@ -1,0 +1,248 @@
+// tacit-agent: one robot. Sensing in, pose and command out, every control period.
+// A thin shell: all the thinking is in tacit_agent_core.
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <deque>
+#include <map>
+
+#include "tacit/agent/agent_core.hpp"
+#include "tacit/contract/dds.hpp"
+
+namespace {
+
+using namespace tacit;
+namespace msg = tacit::msg;
+namespace topics = tacit::contract::topics;
+
+agent::Perception to_perception(const msg::RobotSensing& s) {
+  agent::Perception p;
+  p.stamp_s = s.stamp();
+  p.odometry = Pose2{s.odom().dx(), s.odom().dy(), s.odom().dtheta()};
+  p.holding_ball = s.holding_ball();
+  p.landmarks.reserve(s.landmarks().size());
+  for (const auto& l : s.landmarks()) {
+    p.landmarks.push_back({l.landmark_id(), l.range(), l.bearing()});
+  }
+  for (const auto& o : s.objects()) {
+    p.objects.push_back({o.kind() == msg::OBJECT_BALL, static_cast<Team>(o.team()), o.bearing(),
+                         o.range()});
+  }
+  return p;
+}
+
+// Teammates' poses by tick, so that in lockstep every agent uses the same (previous-tick)
+// information whatever the delivery order: the run is deterministic for a seed.
+class TeamPoses {
+ public:
+  void add(const msg::PoseEstimate& p) {
+    auto& h = history_[p.robot_id()];
+    h.push_back(p);
+    while (h.size() > 4) h.pop_front();
+  }
+  void forget(const std::string& id) { history_.erase(id); }
+  // True when every teammate heard from recently has published for `tick`.
+  bool have_tick(std::uint64_t tick) const {
+    for (const auto& [id, h] : history_) {
+      if (h.empty()) continue;
+      const std::uint64_t last = h.back().tick();
+      if (last + 3 >= tick && last < tick) return false;
+    }
+    return true;
+  }
+  template <typename F>
+  void for_each_at_or_before(std::uint64_t tick, F&& f) const {
+    for (const auto& [id, h] : history_) {
+      for (auto it = h.rbegin(); it != h.rend(); ++it) {
+        if (it->tick() <= tick) {
+          f(*it);
+          break;
+        }
+      }
+    }
+  }
+
+ private:
+  std::map<std::string, std::deque<msg::PoseEstimate>> history_;
+};
+
+int run(const std::string& robot, Team team, const std::string& config_path) {
+  const FieldModel field = FieldModel::standard();
+  const agent::AgentConfig config = agent::AgentConfig::load(config_path);
+  agent::AgentCore core(robot, team, field, config);
+
+  contract::Participant participant({.name = "tacit_agent_" + robot});
+  auto sensing = participant.reader(topics::kSensing, robot);
+  auto team_poses = participant.reader(topics::kTeamPose);
+  auto game = participant.reader(topics::kGameState);
+  auto cmd_out = participant.writer(topics::kCommand, robot);
+  auto pose_out = participant.writer(topics::kTeamPose);
+  auto status_out = participant.writer(topics::kAgentStatus);
+  contract::DataWaiter waiter;
+  waiter.attach(*sensing);
+  waiter.attach(*game);
+  waiter.attach(*team_poses);
+  spdlog::info("agent {} ({}) up: controller {}, domain {}, profile {}", robot, team_name(team),
+               core.controller_name(), participant.domain_id(), participant.profile());
+
+  TeamPoses mates;
+  msg::MotionCommand last_cmd;
+  bool answered_any = false;
+  std::uint64_t last_tick = 0;
+  std::uint32_t episode = UINT32_MAX;
+  bool finished = false;
+  std::deque<msg::RobotSensing> pending;
+  using Clock = std::chrono::steady_clock;
+  std::optional<Clock::time_point> waiting_for_mates_since;
+  constexpr auto kMaxWaitForMates = std::chrono::milliseconds(30);
+
+  while (!contract::shutdown_requested() && !finished) {
+    waiter.wait(pending.empty() ? std::chrono::microseconds(200000)
+                                : std::chrono::microseconds(2000));
+    game->take([&](const msg::GameState& g) {
+      if (g.phase() == msg::PHASE_FINISHED) finished = true;
+    });
+    team_poses->take([&](const msg::PoseEstimate& p) {
+      if (p.robot_id() != robot && p.team() == static_cast<std::uint8_t>(team)) mates.add(p);
+    });
+    sensing->take([&](const msg::RobotSensing& s) {
+      if (s.robot_id() == robot) pending.push_back(s);
+    });
+    while (!pending.empty()) {
+      const msg::RobotSensing s = pending.front();
+      if (answered_any && s.episode() == episode && s.tick() <= last_tick) {
+        pending.pop_front();
+        if (s.tick() == last_tick) cmd_out.write(last_cmd);  // the sim re-asked: same answer
+        continue;
+      }
+      if (s.tick() > 0 && !mates.have_tick(s.tick() - 1)) {
+        // Wait briefly for teammates' previous-tick poses (deterministic lockstep).
+        const auto now = Clock::now();
+        if (!waiting_for_mates_since) waiting_for_mates_since = now;
+        if (now - *waiting_for_mates_since < kMaxWaitForMates) break;
+        spdlog::debug("agent {}: tick {} without every teammate's previous pose", robot,
+                      s.tick());
+      }
+      waiting_for_mates_since.reset();
+      pending.pop_front();
+      if (s.episode() != episode) {
+        episode = s.episode();
+        core.start_episode(s.episode_seed());
+        mates = TeamPoses{};
+        spdlog::debug("agent {}: episode {}", robot, episode);
+      }
+      mates.for_each_at_or_before(s.tick() == 0 ? 0 : s.tick() - 1,
+                                  [&](const msg::PoseEstimate& p) {
+                                    world_model::Teammate t;
+                                    t.id = p.robot_id();
+                                    t.pose = {p.pose().x(), p.pose().y(), p.pose().theta()};
+                                    t.position_sigma_m =
+                                        std::sqrt(p.covariance()[0] + p.covariance()[4]);
+                                    t.has_ball = p.has_ball();
+                                    t.stamp_s = p.stamp();
+                                    std::optional<world_model::BallBelief> b;
+                                    if (p.ball_seen()) {
+                                      b = world_model::BallBelief{
+                                          {p.ball_x(), p.ball_y()}, p.stamp() - p.ball_age(), false};
+                                    }
+                                    core.world().update_teammate(t, b);
+                                  });
+      const arbiter::Decision d = core.step(to_perception(s));
+      const auto& est = core.estimate();
+
+      msg::PoseEstimate pose;
+      pose.robot_id(robot);
+      pose.team(static_cast<std::uint8_t>(team));
+      pose.tick(s.tick());
+      pose.stamp(s.stamp());
+      pose.pose().x(est.pose.x);
+      pose.pose().y(est.pose.y);
+      pose.pose().theta(est.pose.theta);
+      for (int i = 0; i < 9; ++i) pose.covariance()[i] = est.covariance(i / 3, i % 3);
+      pose.has_ball(core.world().holding_ball());
+      if (const auto& ball = core.world().ball()) {
+        pose.ball_seen(true);
+        pose.ball_x(ball->position.x);
+        pose.ball_y(ball->position.y);
+        pose.ball_age(static_cast<float>(core.world().ball_age_s()));
+      }
+      pose_out.write(pose);
+
+      msg::MotionCommand cmd;
+      cmd.robot_id(robot);
+      cmd.tick(s.tick());
+      cmd.stamp(s.stamp());
+      cmd.forward(static_cast<float>(d.forward));
+      cmd.strafe(static_cast<float>(d.strafe));
+      cmd.turn(static_cast<float>(d.turn));
+      cmd.action(static_cast<std::uint8_t>(d.action));
+      cmd_out.write(cmd);
+      last_cmd = cmd;
+      last_tick = s.tick();
+      answered_any = true;
+
+      msg::AgentStatus status;
+      status.robot_id(robot);
+      status.tick(s.tick());
+      status.stamp(s.stamp());
+      status.mode("auto");
+      status.controller(core.controller_name());
+      for (std::size_t i = 0; i < d.activation_count; ++i) {
+        msg::BehaviorActivation a;
+        a.name(std::string(d.activations[i].name));
+        a.bound_object(std::string(d.activations[i].bound_object));
+        a.weight(static_cast<float>(d.activations[i].weight));
+        a.case_id(d.activations[i].case_id);
+        a.case_distance(static_cast<float>(d.activations[i].case_distance));
+        status.behaviors().push_back(a);
+      }
+      status.forward(cmd.forward());
+      status.strafe(cmd.strafe());
+      status.turn(cmd.turn());
+      status.action(cmd.action());
+      status.rejected_samples(
+          static_cast<std::uint32_t>(sensing->rejected() + team_poses->rejected() + game->rejected()));
+      status.pose_error_hint(static_cast<float>(core.world().self_sigma_m()));
+      status_out.write(status);
+    }
+  }
+  const auto rejected = sensing->rejected() + team_poses->rejected() + game->rejected();
+  spdlog::info("agent {}: {} after tick {}; {} invalid samples rejected", robot,
+               finished ? "game finished" : "stopped", last_tick, rejected);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  tacit::contract::install_shutdown_handler();
+  CLI::App app{"tacit-agent: one robot of a Tacit team (localisation, world model, control)"};
+  std::string robot, team_str, config, log_level = "info";
+  app.add_option("--robot", robot, "robot id, e.g. r1 ([a-z0-9_]{1,16})")->required();
+  app.add_option("--team", team_str, "blue or yellow")->required();
+  app.add_option("--config", config, "agent configuration YAML")->required();
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error");
+  CLI11_PARSE(app, argc, argv);
+  spdlog::set_level(spdlog::level::from_str(log_level));
+  spdlog::set_pattern("[%H:%M:%S.%e] [agent " + robot + "] [%l] %v");
+
+  if (!tacit::contract::valid_robot_id(robot)) {
+    fmt::print(stderr, "tacit-agent: --robot '{}': must match [a-z0-9_]{{1,16}}\n", robot);
+    return tacit::kExitBadInput;
+  }
+  const auto team = tacit::parse_team(team_str);
+  if (!team) {
+    fmt::print(stderr, "tacit-agent: --team '{}': must be blue or yellow\n", team_str);
+    return tacit::kExitBadInput;
+  }
+  try {
+    return run(robot, *team, config);
+  } catch (const tacit::ConfigError& e) {
+    fmt::print(stderr, "tacit-agent: {}\n", e.what());
+    return tacit::kExitBadInput;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "tacit-agent: {}\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,168 @@
+#include "tacit/contract/dds.hpp"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <spdlog/spdlog.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <mutex>
+#include <set>
+#include <thread>
+#include <vector>
+
+#include "tacit/config.hpp"
+
+namespace tacit::contract {
+
+namespace {
+using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+
+std::string env_or(const char* name, const std::string& fallback) {
+  const char* v = std::getenv(name);
+  return (v && *v) ? std::string(v) : fallback;
+}
+
+std::atomic<bool> g_shutdown{false};
+std::mutex g_waiters_mutex;
+std::set<DataWaiter*> g_waiters;
+
+void wake_all_waiters() {
+  std::lock_guard<std::mutex> lock(g_waiters_mutex);
+  for (DataWaiter* w : g_waiters) w->wake();
+}
+}  // namespace
+
+Participant::Participant(const ParticipantOptions& options) {
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  const std::string file =
+      options.profiles_file.empty()
+          ? env_or("TACIT_DDS_PROFILES", tacit::shipped_path("dds/tacit_profiles.xml"))
+          : options.profiles_file;
+  static std::mutex load_mutex;
+  static std::set<std::string> loaded;
+  {
+    std::lock_guard<std::mutex> lock(load_mutex);
+    if (!loaded.count(file)) {
+      if (factory->load_XML_profiles_file(file) != ReturnCode::RETCODE_OK) {
+        throw DdsError(file + ": cannot load the DDS XML profiles");
+      }
+      loaded.insert(file);
+    }
+  }
+  profile_ = options.profile.empty() ? env_or("TACIT_DDS_PROFILE", "tacit_localhost")
+                                     : options.profile;
+  domain_id_ = options.domain_id >= 0 ? options.domain_id
+                                      : std::atoi(env_or("TACIT_DOMAIN_ID", "0").c_str());
+  if (domain_id_ < 0 || domain_id_ > 232) {
+    throw DdsError("TACIT_DOMAIN_ID must be in [0, 232], got " + std::to_string(domain_id_));
+  }
+  dds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(profile_, qos) != ReturnCode::RETCODE_OK) {
+    throw DdsError(file + ": no participant profile named '" + profile_ + "'");
+  }
+  qos.name(options.name);
+  participant_ = factory->create_participant(static_cast<dds::DomainId_t>(domain_id_), qos);
+  if (!participant_) throw DdsError("cannot create the DDS participant '" + options.name + "'");
+  publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  if (!publisher_ || !subscriber_) throw DdsError("cannot create the DDS publisher/subscriber");
+  spdlog::debug("DDS participant '{}' on domain {} with profile '{}'", options.name, domain_id_,
+                profile_);
+}
+
+Participant::~Participant() {
+  if (participant_) {
+    participant_->delete_contained_entities();
+    dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+}
+
+dds::Topic* Participant::find_or_create_topic(const std::string& name, dds::TypeSupport type) {
+  if (auto it = topics_.find(name); it != topics_.end()) return it->second;
+  if (!participant_->find_type(type.get_type_name())) {
+    if (type.register_type(participant_) != ReturnCode::RETCODE_OK) {
+      throw DdsError("cannot register DDS type " + type.get_type_name());
+    }
+  }
+  dds::Topic* topic =
+      participant_->create_topic(name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+  if (!topic) throw DdsError("cannot create DDS topic " + name);
+  topics_.emplace(name, topic);
+  return topic;
+}
+
+dds::DataWriter* Participant::make_writer(dds::Topic* topic, std::string_view profile) {
+  dds::DataWriter* w = publisher_->create_datawriter_with_profile(topic, std::string(profile));
+  if (!w) {
+    throw DdsError("cannot create a writer on " + topic->get_name() + " with profile " +
+                   std::string(profile));
+  }
+  return w;
+}
+
+dds::DataReader* Participant::make_reader(dds::Topic* topic, std::string_view profile) {
+  dds::DataReader* r = subscriber_->create_datareader_with_profile(topic, std::string(profile));
+  if (!r) {
+    throw DdsError("cannot create a reader on " + topic->get_name() + " with profile " +
+                   std::string(profile));
+  }
+  return r;
+}
+
+DataWaiter::DataWaiter() {
+  waitset_.attach_condition(guard_);
+  std::lock_guard<std::mutex> lock(g_waiters_mutex);
+  g_waiters.insert(this);
+}
+
+DataWaiter::~DataWaiter() {
+  std::lock_guard<std::mutex> lock(g_waiters_mutex);
+  g_waiters.erase(this);
+}
+
+void DataWaiter::attach_raw(dds::DataReader* reader) {
+  if (!reader) return;
+  auto& cond = reader->get_statuscondition();
+  cond.set_enabled_statuses(dds::StatusMask::data_available());
+  waitset_.attach_condition(cond);
+}
+
+bool DataWaiter::wait(std::chrono::microseconds timeout) {
+  dds::ConditionSeq active;
+  const auto us = timeout.count();
+  const eprosima::fastrtps::Duration_t duration(static_cast<int32_t>(us / 1000000),
+                                                static_cast<uint32_t>((us % 1000000) * 1000));
+  const ReturnCode rc = waitset_.wait(active, duration);
+  if (guard_.get_trigger_value()) guard_.set_trigger_value(false);
+  return rc == ReturnCode::RETCODE_OK;
+}
+
+void DataWaiter::wake() { guard_.set_trigger_value(true); }
+
+void install_shutdown_handler() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGINT);
+    sigaddset(&set, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &set, nullptr);
+    std::thread([set]() mutable {
+      int sig = 0;
+      while (sigwait(&set, &sig) == 0) {
+        if (shutdown_requested()) std::_Exit(128 + sig);  // a second signal: leave now
+        spdlog::info("signal {}: shutting down", sig);
+        request_shutdown();
+      }
+    }).detach();
+  });
+}
+
+bool shutdown_requested() { return g_shutdown.load(std::memory_order_relaxed); }
+
+void request_shutdown() {
+  g_shutdown.store(true);
+  wake_all_waiters();
+}
+
+}  // namespace tacit::contract

@@ -1,0 +1,398 @@
+// tacit-sim: the robots' stand-in. Speaks exactly a robot bridge's topics (sensing out,
+// commands in) plus the referee's (truth, game state, control). Physics and referee live
+// in tacit_sim; this file only moves samples and keeps the clock.
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <fstream>
+#include <optional>
+#include <thread>
+
+#include "tacit/contract/dds.hpp"
+#include "tacit/sim/scenario.hpp"
+#include "tacit/sim/world.hpp"
+
+namespace {
+
+using namespace tacit;
+namespace msg = tacit::msg;
+namespace topics = tacit::contract::topics;
+using Clock = std::chrono::steady_clock;
+
+struct EpisodeResult {
+  std::uint32_t episode = 0;
+  std::uint64_t seed = 0;
+  sim::EpisodeOutcome outcome = sim::EpisodeOutcome::kRunning;
+  double time_s = 0;
+  int collisions = 0;
+};
+
+const char* outcome_name(sim::EpisodeOutcome o) {
+  switch (o) {
+    case sim::EpisodeOutcome::kRunning:
+      return "aborted";
+    case sim::EpisodeOutcome::kGoalFor:
+      return "goal";
+    case sim::EpisodeOutcome::kGoalAgainst:
+      return "own_goal";
+    case sim::EpisodeOutcome::kTimeout:
+      return "timeout";
+  }
+  return "?";
+}
+
+// The seed of episode k of a run: reproducible, and distinct per episode.
+std::uint64_t episode_seed(std::uint64_t run_seed, std::uint32_t episode) {
+  std::uint64_t z = run_seed + 0x9E3779B97F4A7C15ull * (episode + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+class SimBridge {
+ public:
+  SimBridge(const sim::Scenario& scenario, contract::Participant& participant)
+      : scenario_(scenario),
+        world_(FieldModel::standard(), scenario),
+        truth_out_(participant.writer(topics::kSimTruth)),
+        game_out_(participant.writer(topics::kGameState)),
+        control_in_(participant.reader(topics::kSimControl)) {
+    for (const auto& r : scenario.robots) {
+      sensing_out_.push_back(participant.writer(topics::kSensing, r.id));
+      cmd_in_.push_back(participant.reader(topics::kCommand, r.id));
+      waiter_.attach(*cmd_in_.back());
+    }
+    waiter_.attach(*control_in_);
+    last_cmd_.resize(scenario.robots.size());
+    last_cmd_time_.resize(scenario.robots.size(), Clock::time_point{});
+    answered_.resize(scenario.robots.size(), false);
+  }
+
+  // Runs every episode; returns the results.
+  std::vector<EpisodeResult> run(int episodes, std::uint64_t seed) {
+    std::vector<EpisodeResult> results;
+    const auto started = Clock::now();
+    double sim_time = 0;
+    for (std::uint32_t e = 0; e < static_cast<std::uint32_t>(episodes) &&
+                              !contract::shutdown_requested() && !stop_;
+         ++e) {
+      EpisodeResult r;
+      r.episode = e;
+      r.seed = episode_seed(seed, e);
+      world_.reset_episode(r.seed);
+      publish_game(r, msg::PHASE_RUNNING, "kick-off");
+      r.outcome = scenario_.clock == sim::ClockMode::kLockstep ? run_lockstep(r) : run_realtime(r);
+      r.time_s = world_.episode_time_s();
+      r.collisions = world_.collisions();
+      sim_time += r.time_s;
+      if (r.outcome == sim::EpisodeOutcome::kGoalFor) ++score_for_;
+      if (r.outcome == sim::EpisodeOutcome::kGoalAgainst) ++score_against_;
+      publish_game(r,
+                   r.outcome == sim::EpisodeOutcome::kTimeout ? msg::PHASE_TIMEOUT
+                                                              : msg::PHASE_GOAL,
+                   outcome_name(r.outcome));
+      spdlog::info("episode {} seed {}: {} after {:.1f} s, {} collisions", e, r.seed,
+                   outcome_name(r.outcome), r.time_s, r.collisions);
+      results.push_back(r);
+      if (r.outcome == sim::EpisodeOutcome::kRunning) break;  // aborted
+    }
+    wall_s_ = std::chrono::duration<double>(Clock::now() - started).count();
+    sim_s_ = sim_time;
+    EpisodeResult last = results.empty() ? EpisodeResult{} : results.back();
+    publish_game(last, msg::PHASE_FINISHED, "finished");
+    return results;
+  }
+
+  double realtime_factor() const { return wall_s_ > 0 ? sim_s_ / wall_s_ : 0; }
+  double sim_seconds() const { return sim_s_; }
+  double wall_seconds() const { return wall_s_; }
+  std::uint64_t rejected() const {
+    std::uint64_t n = control_in_->rejected();
+    for (const auto& c : cmd_in_) n += c->rejected();
+    return n;
+  }
+
+ private:
+  sim::EpisodeOutcome run_lockstep(const EpisodeResult& r) {
+    constexpr auto kResend = std::chrono::milliseconds(40);
+    constexpr auto kWarnAfter = std::chrono::seconds(5);
+    while (!contract::shutdown_requested() && !stop_) {
+      publish_sensing(r);
+      std::fill(answered_.begin(), answered_.end(), false);
+      auto asked = Clock::now();
+      const auto first_asked = asked;
+      bool warned = false;
+      while (!all_answered()) {
+        waiter_.wait(std::chrono::microseconds(5000));
+        if (contract::shutdown_requested() || stop_) return sim::EpisodeOutcome::kRunning;
+        take_commands(tick_);
+        if (handle_control()) return sim::EpisodeOutcome::kRunning;
+        const auto now = Clock::now();
+        if (!all_answered() && now - asked > kResend) {
+          resend_sensing();
+          asked = now;
+        }
+        if (!warned && now - first_asked > kWarnAfter) {
+          spdlog::warn("tick {}: still waiting for {}", tick_, missing());
+          warned = true;
+        }
+      }
+      for (std::size_t i = 0; i < last_cmd_.size(); ++i) world_.set_command(i, last_cmd_[i]);
+      const auto outcome = world_.tick();
+      ++tick_;
+      publish_truth(r);
+      if (outcome != sim::EpisodeOutcome::kRunning) return outcome;
+    }
+    return sim::EpisodeOutcome::kRunning;
+  }
+
+  sim::EpisodeOutcome run_realtime(const EpisodeResult& r) {
+    const auto period = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(scenario_.control_period_s));
+    const auto stale = std::chrono::duration<double>(scenario_.command_timeout_s);
+    auto next = Clock::now();
+    while (!contract::shutdown_requested() && !stop_) {
+      publish_sensing(r);
+      next += period;
+      while (Clock::now() < next) {
+        waiter_.wait(std::chrono::duration_cast<std::chrono::microseconds>(next - Clock::now()));
+        take_commands(std::nullopt);
+        if (handle_control()) return sim::EpisodeOutcome::kRunning;
+        if (contract::shutdown_requested()) return sim::EpisodeOutcome::kRunning;
+      }
+      const auto now = Clock::now();
+      for (std::size_t i = 0; i < last_cmd_.size(); ++i) {
+        // A robot whose commands went stale stops (no command is a command to stand).
+        const bool fresh = now - last_cmd_time_[i] < stale;
+        world_.set_command(i, fresh ? last_cmd_[i] : sim::Command{});
+      }
+      const auto outcome = world_.tick();
+      ++tick_;
+      publish_truth(r);
+      if (outcome != sim::EpisodeOutcome::kRunning) return outcome;
+    }
+    return sim::EpisodeOutcome::kRunning;
+  }
+
+  void publish_sensing(const EpisodeResult& r) {
+    for (std::size_t i = 0; i < scenario_.robots.size(); ++i) {
+      const sim::SensingFrame f = world_.sense(i);
+      msg::RobotSensing& s = sensing_[i];
+      s = msg::RobotSensing{};
+      s.robot_id(scenario_.robots[i].id);
+      s.tick(tick_);
+      s.stamp(static_cast<double>(tick_) * scenario_.control_period_s);
+      s.episode(r.episode);
+      s.episode_seed(r.seed);
+      s.odom().dx(f.odometry.x);
+      s.odom().dy(f.odometry.y);
+      s.odom().dtheta(f.odometry.theta);
+      s.head_pan(static_cast<float>(f.head_pan_rad));
+      s.holding_ball(f.holding_ball);
+      for (std::size_t k = 0; k < f.landmark_count; ++k) {
+        msg::LandmarkDetection d;
+        d.landmark_id(static_cast<std::uint16_t>(f.landmarks[k].landmark_id));
+        d.bearing(static_cast<float>(f.landmarks[k].bearing_rad));
+        d.range(static_cast<float>(f.landmarks[k].range_m));
+        s.landmarks().push_back(d);
+      }
+      for (std::size_t k = 0; k < f.object_count; ++k) {
+        msg::ObjectDetection d;
+        d.kind(static_cast<std::uint8_t>(f.objects[k].kind));
+        d.team(static_cast<std::uint8_t>(f.objects[k].team));
+        d.bearing(static_cast<float>(f.objects[k].bearing_rad));
+        d.range(static_cast<float>(f.objects[k].range_m));
+        s.objects().push_back(d);
+      }
+      sensing_out_[i].write(s);
+    }
+  }
+
+  void resend_sensing() {
+    for (std::size_t i = 0; i < sensing_.size(); ++i) {
+      if (!answered_[i]) sensing_out_[i].write(sensing_[i]);
+    }
+  }
+
+  void take_commands(std::optional<std::uint64_t> tick) {
+    const auto now = Clock::now();
+    for (std::size_t i = 0; i < cmd_in_.size(); ++i) {
+      cmd_in_[i]->take([&](const msg::MotionCommand& c) {
+        if (c.robot_id() != scenario_.robots[i].id) return;  // not this robot's
+        if (tick && c.tick() != *tick) return;               // late answer to an old tick
+        last_cmd_[i] = sim::Command{c.forward(), c.strafe(), c.turn(),
+                                    static_cast<sim::Action>(c.action())};
+        last_cmd_time_[i] = now;
+        answered_[i] = true;
+      });
+    }
+  }
+
+  // Returns true when the current episode must end now (reset or shutdown requested).
+  bool handle_control() {
+    bool end = false;
+    control_in_->take([&](const msg::SimControl& c) {
+      if (c.command() == msg::SIM_SHUTDOWN) {
+        spdlog::info("sim control: shutdown");
+        stop_ = true;
+        end = true;
+      }
+    });
+    return end;
+  }
+
+  void publish_truth(const EpisodeResult& r) {
+    msg::SimTruth t;
+    t.tick(tick_);
+    t.stamp(static_cast<double>(tick_) * scenario_.control_period_s);
+    t.episode(r.episode);
+    const Vec2 b = world_.ball_position(), v = world_.ball_velocity();
+    t.ball().x(b.x);
+    t.ball().y(b.y);
+    t.ball_vx(v.x);
+    t.ball_vy(v.y);
+    for (std::size_t i = 0; i < scenario_.robots.size(); ++i) {
+      msg::RobotTruth rt;
+      rt.robot_id(scenario_.robots[i].id);
+      rt.team(static_cast<std::uint8_t>(scenario_.robots[i].team));
+      const Pose2 p = world_.robot_pose(i);
+      rt.pose().x(p.x);
+      rt.pose().y(p.y);
+      rt.pose().theta(p.theta);
+      rt.holding_ball(world_.ball_holder() == static_cast<int>(i));
+      t.robots().push_back(rt);
+    }
+    truth_out_.write(t);
+  }
+
+  void publish_game(const EpisodeResult& r, std::uint8_t phase, const std::string& event) {
+    msg::GameState g;
+    g.episode(r.episode);
+    g.seed(r.seed);
+    g.phase(phase);
+    const bool blue_attacks = scenario_.attacking_team == Team::kBlue;
+    g.score_blue(blue_attacks ? score_for_ : score_against_);
+    g.score_yellow(blue_attacks ? score_against_ : score_for_);
+    g.episode_time(world_.episode_time_s());
+    g.last_event(event);
+    game_out_.write(g);
+  }
+
+  bool all_answered() const {
+    return std::all_of(answered_.begin(), answered_.end(), [](bool a) { return a; });
+  }
+  std::string missing() const {
+    std::string out;
+    for (std::size_t i = 0; i < answered_.size(); ++i) {
+      if (!answered_[i]) out += (out.empty() ? "" : ", ") + scenario_.robots[i].id;
+    }
+    return out;
+  }
+
+  const sim::Scenario& scenario_;
+  sim::World world_;
+  std::vector<contract::Writer<msg::RobotSensing>> sensing_out_;
+  std::vector<std::unique_ptr<contract::Reader<msg::MotionCommand>>> cmd_in_;
+  contract::Writer<msg::SimTruth> truth_out_;
+  contract::Writer<msg::GameState> game_out_;
+  std::unique_ptr<contract::Reader<msg::SimControl>> control_in_;
+  contract::DataWaiter waiter_;
+  std::vector<msg::RobotSensing> sensing_ = std::vector<msg::RobotSensing>(16);
+  std::vector<sim::Command> last_cmd_;
+  std::vector<Clock::time_point> last_cmd_time_;
+  std::vector<bool> answered_;
+  std::uint64_t tick_ = 0;
+  std::uint32_t score_for_ = 0, score_against_ = 0;
+  bool stop_ = false;
+  double wall_s_ = 0, sim_s_ = 0;
+};
+
+void write_report(const std::string& path, const sim::Scenario& scenario,
+                  const std::vector<EpisodeResult>& results, const SimBridge& bridge) {
+  std::ofstream out(path + ".tmp");
+  int goals = 0;
+  for (const auto& r : results) goals += r.outcome == sim::EpisodeOutcome::kGoalFor;
+  out << "{\"scenario\": \"" << scenario.name << "\", \"episodes\": " << results.size()
+      << ", \"goals\": " << goals << ", \"sim_seconds\": " << bridge.sim_seconds()
+      << ", \"wall_seconds\": " << bridge.wall_seconds()
+      << ", \"realtime_factor\": " << bridge.realtime_factor()
+      << ", \"rejected_samples\": " << bridge.rejected() << ", \"results\": [";
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const auto& r = results[i];
+    out << (i ? ", " : "") << "{\"episode\": " << r.episode << ", \"seed\": " << r.seed
+        << ", \"outcome\": \"" << outcome_name(r.outcome) << "\", \"time_s\": " << r.time_s
+        << ", \"collisions\": " << r.collisions << "}";
+  }
+  out << "]}\n";
+  out.close();
+  std::rename((path + ".tmp").c_str(), path.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  tacit::contract::install_shutdown_handler();
+  CLI::App app{"tacit-sim: Box2D field, robots, ball and referee on the robots' DDS topics"};
+  std::string scenario_path, log_level = "info", report, clock;
+  int episodes = -1;
+  long long seed = -1;
+  bool print_robots = false;
+  app.add_option("--scenario", scenario_path, "scenario YAML (deploy/scenarios/*.yaml)")
+      ->required();
+  app.add_option("--episodes", episodes, "override the scenario's episode count")
+      ->check(CLI::Range(1, 1000000));
+  app.add_option("--seed", seed, "override the scenario's seed")->check(CLI::NonNegativeNumber);
+  app.add_option("--clock", clock, "override the clock: lockstep or realtime")
+      ->check(CLI::IsMember({"lockstep", "realtime"}));
+  app.add_option("--report", report, "write a JSON summary of the run here");
+  app.add_flag("--print-robots", print_robots,
+               "print 'id team config' for each robot and exit (used by deploy/tacit launch)");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error");
+  CLI11_PARSE(app, argc, argv);
+  spdlog::set_level(spdlog::level::from_str(log_level));
+  spdlog::set_pattern("[%H:%M:%S.%e] [sim] [%l] %v");
+
+  try {
+    tacit::sim::Scenario scenario = tacit::sim::Scenario::load(scenario_path);
+    if (print_robots) {
+      for (const auto& r : scenario.robots) {
+        fmt::print("{} {} {}\n", r.id, tacit::team_name(r.team), r.config);
+      }
+      return 0;
+    }
+    if (!clock.empty()) {
+      scenario.clock =
+          clock == "lockstep" ? tacit::sim::ClockMode::kLockstep : tacit::sim::ClockMode::kRealTime;
+    }
+    const int n = episodes > 0 ? episodes : scenario.episodes;
+    const std::uint64_t s = seed >= 0 ? static_cast<std::uint64_t>(seed) : scenario.seed;
+    tacit::contract::Participant participant({.name = "tacit_sim"});
+    SimBridge bridge(scenario, participant);
+    spdlog::info("scenario {} ({} robots, {} clock), {} episode(s), seed {}, domain {}",
+                 scenario.name, scenario.robots.size(),
+                 scenario.clock == tacit::sim::ClockMode::kLockstep ? "lockstep" : "real-time", n,
+                 s, participant.domain_id());
+    const auto results = bridge.run(n, s);
+    int goals = 0;
+    for (const auto& r : results) goals += r.outcome == tacit::sim::EpisodeOutcome::kGoalFor;
+    fmt::print("episodes={} goals={} sim_s={:.1f} wall_s={:.2f} realtime_factor={:.1f}\n",
+               results.size(), goals, bridge.sim_seconds(), bridge.wall_seconds(),
+               bridge.realtime_factor());
+    if (!report.empty()) write_report(report, scenario, results, bridge);
+    // Let reliable, transient-local 'finished' reach every agent before we go.
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    if (tacit::contract::shutdown_requested()) return 130;
+    const bool complete = static_cast<int>(results.size()) == n &&
+                          (results.empty() ||
+                           results.back().outcome != tacit::sim::EpisodeOutcome::kRunning);
+    return complete ? 0 : 1;
+  } catch (const tacit::ConfigError& e) {
+    fmt::print(stderr, "tacit-sim: {}\n", e.what());
+    return tacit::kExitBadInput;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "tacit-sim: {}\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,1 @@
+# The joystick participant and training recorder arrive with the learning issue.

@@ -1,0 +1,30 @@
+# Tests mirror the source folders. Unit tests check behaviour only; speed is measured by
+# the benchmarks (bench_*), which `deploy/tacit bench` runs and never ctest.
+include(GoogleTest)
+
+# tacit_add_test(<name> SOURCES ... LIBS ... [LABELS ...] [TIMEOUT s])
+function(tacit_add_test name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 120)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30
+    PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}"
+    ENVIRONMENT "TACIT_DEPLOY_DIR=${TACIT_DEPLOY_DIR};TACIT_BIN_DIR=${CMAKE_BINARY_DIR}/bin")
+endfunction()
+
+# tacit_add_benchmark(<name> SOURCES ... LIBS ...)
+function(tacit_add_benchmark name)
+  cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${B_SOURCES})
+  target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bench/bin")
+endfunction()
+
+add_subdirectory(common)
+add_subdirectory(agents)
+add_subdirectory(sim_bridge)
+add_subdirectory(idl)
+add_subdirectory(integration)

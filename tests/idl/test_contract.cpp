@@ -1,0 +1,198 @@
+// Every topic's sample makes the round trip through Fast DDS between two participants
+// (localhost profile), and invalid samples are rejected and counted, never delivered.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+#include "tacit/contract/dds.hpp"
+
+namespace tacit::contract {
+namespace {
+
+int test_domain() { return 150 + static_cast<int>(getpid() % 60); }
+
+class ContractTest : public ::testing::Test {
+ protected:
+  ContractTest()
+      : a_({.name = "test_a", .domain_id = test_domain()}),
+        b_({.name = "test_b", .domain_id = test_domain()}) {}
+
+  // Writes `sample` until the reader gets it (discovery takes a moment), returns it.
+  template <typename Msg, typename PubSub>
+  std::optional<Msg> round_trip(const Topic<Msg, PubSub>& topic, const Msg& sample,
+                                std::string_view robot = "r1",
+                                std::uint64_t* rejected = nullptr) {
+    auto writer = a_.writer(topic, robot);
+    auto reader = b_.reader(topic, robot);
+    DataWaiter waiter;
+    waiter.attach(*reader);
+    std::optional<Msg> got;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (!got && std::chrono::steady_clock::now() < deadline) {
+      writer.write(sample);
+      waiter.wait(std::chrono::milliseconds(50));
+      reader->take([&](const Msg& m) { got = m; });
+      if (rejected && reader->rejected() > 0) break;
+    }
+    if (rejected) *rejected = reader->rejected();
+    return got;
+  }
+
+  Participant a_;
+  Participant b_;
+};
+
+TEST_F(ContractTest, TopicNamesArePerRobotWhereSecurityNeedsThem) {
+  EXPECT_EQ(topic_name(topics::kSensing, "r1"), "robot/r1/sensing");
+  EXPECT_EQ(topic_name(topics::kCommand, "r2"), "robot/r2/cmd");
+  EXPECT_EQ(topic_name(topics::kTeleop, "r2"), "robot/r2/teleop");
+  EXPECT_EQ(topic_name(topics::kTeamPose, "r2"), "team/pose");
+  EXPECT_TRUE(valid_robot_id("r1"));
+  EXPECT_FALSE(valid_robot_id("R1"));
+  EXPECT_FALSE(valid_robot_id("r1/cmd"));
+  EXPECT_FALSE(valid_robot_id(""));
+  EXPECT_THROW(a_.writer(topics::kCommand, "../x"), DdsError);
+}
+
+TEST_F(ContractTest, SensingRoundTrips) {
+  msg::RobotSensing s;
+  s.robot_id("r1");
+  s.tick(42);
+  s.stamp(4.2);
+  s.episode(3);
+  s.episode_seed(99);
+  s.odom().dx(0.01);
+  s.odom().dtheta(-0.02);
+  s.holding_ball(true);
+  msg::LandmarkDetection l;
+  l.landmark_id(5);
+  l.bearing(0.3f);
+  l.range(1.5f);
+  s.landmarks().push_back(l);
+  msg::ObjectDetection o;
+  o.kind(msg::OBJECT_ROBOT);
+  o.team(msg::TEAM_YELLOW);
+  o.range(0.7f);
+  s.objects().push_back(o);
+  const auto got = round_trip(topics::kSensing, s);
+  ASSERT_TRUE(got);
+  EXPECT_EQ(*got, s);
+}
+
+TEST_F(ContractTest, PoseCommandTeleopStatusRoundTrip) {
+  msg::PoseEstimate p;
+  p.robot_id("r2");
+  p.team(msg::TEAM_BLUE);
+  p.pose().x(0.5);
+  p.pose().theta(-1.0);
+  p.covariance()[0] = 0.01;
+  p.ball_seen(true);
+  p.ball_x(0.1);
+  auto gp = round_trip(topics::kTeamPose, p, "r2");
+  ASSERT_TRUE(gp);
+  EXPECT_EQ(*gp, p);
+
+  msg::MotionCommand c;
+  c.robot_id("r1");
+  c.tick(7);
+  c.forward(0.5f);
+  c.turn(-1.0f);
+  c.action(msg::ACTION_KICK);
+  auto gc = round_trip(topics::kCommand, c);
+  ASSERT_TRUE(gc);
+  EXPECT_EQ(*gc, c);
+
+  msg::TeleopCommand t;
+  t.robot_id("r1");
+  t.sequence_number(12);
+  t.training(true);
+  t.behavior("get_object");
+  t.strafe(0.25f);
+  auto gt = round_trip(topics::kTeleop, t);
+  ASSERT_TRUE(gt);
+  EXPECT_EQ(*gt, t);
+
+  msg::AgentStatus st;
+  st.robot_id("r1");
+  st.mode("auto");
+  msg::BehaviorActivation act;
+  act.name("get_object");
+  act.bound_object("ball");
+  act.weight(1.0f);
+  act.case_id(17);
+  act.case_distance(3.5f);
+  st.behaviors().push_back(act);
+  auto gs = round_trip(topics::kAgentStatus, st);
+  ASSERT_TRUE(gs);
+  EXPECT_EQ(*gs, st);
+}
+
+TEST_F(ContractTest, SimTopicsRoundTrip) {
+  msg::SimTruth t;
+  t.tick(3);
+  t.ball().x(0.2);
+  msg::RobotTruth r;
+  r.robot_id("r3");
+  r.team(msg::TEAM_YELLOW);
+  r.pose().y(-0.4);
+  t.robots().push_back(r);
+  auto gt = round_trip(topics::kSimTruth, t);
+  ASSERT_TRUE(gt);
+  EXPECT_EQ(*gt, t);
+
+  msg::GameState g;
+  g.episode(4);
+  g.seed(1234);
+  g.phase(msg::PHASE_GOAL);
+  g.score_blue(1);
+  g.last_event("goal");
+  auto gg = round_trip(topics::kGameState, g);
+  ASSERT_TRUE(gg);
+  EXPECT_EQ(*gg, g);
+
+  msg::SimControl c;
+  c.request_id(1);
+  c.command(msg::SIM_RESET);
+  c.seed(77);
+  c.scenario("deploy/scenarios/test2.yaml");
+  auto gc = round_trip(topics::kSimControl, c);
+  ASSERT_TRUE(gc);
+  EXPECT_EQ(*gc, c);
+}
+
+TEST_F(ContractTest, NonFiniteAndOutOfRangeSamplesAreRejectedAndCounted) {
+  msg::MotionCommand c;
+  c.robot_id("r1");
+  c.forward(std::numeric_limits<float>::quiet_NaN());
+  std::uint64_t rejected = 0;
+  EXPECT_FALSE(round_trip(topics::kCommand, c, "r1", &rejected));
+  EXPECT_GE(rejected, 1u);
+
+  msg::PoseEstimate p;
+  p.robot_id("r1");
+  p.pose().x(std::numeric_limits<double>::infinity());
+  EXPECT_FALSE(is_valid(p));
+  p.pose().x(0.0);
+  EXPECT_TRUE(is_valid(p));
+  p.robot_id("R1!");
+  EXPECT_FALSE(is_valid(p));
+
+  msg::MotionCommand big;
+  big.robot_id("r1");
+  big.turn(3.0f);  // axes are normalised to [-1, 1]
+  EXPECT_FALSE(is_valid(big));
+  msg::RobotSensing s;
+  s.robot_id("r1");
+  msg::LandmarkDetection l;
+  l.range(-1.0f);
+  s.landmarks().push_back(l);
+  EXPECT_FALSE(is_valid(s));
+}
+
+}  // namespace
+}  // namespace tacit::contract

@@ -1,0 +1,1 @@
+# Integration tests start real processes talking DDS on this machine (localhost profile).
