@@ -1,9 +1,9 @@
 // tacit-agent: one robot. Sensing in, pose and command out, every control period.
 // A thin shell: all the thinking is in tacit_agent_core.
 
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <CLI/CLI.hpp>
 #include <deque>
 #include <map>
 
@@ -26,8 +26,8 @@ agent::Perception to_perception(const msg::RobotSensing& s) {
     p.landmarks.push_back({l.landmark_id(), l.range(), l.bearing()});
   }
   for (const auto& o : s.objects()) {
-    p.objects.push_back({o.kind() == msg::OBJECT_BALL, static_cast<Team>(o.team()), o.bearing(),
-                         o.range()});
+    p.objects.push_back(
+        {o.kind() == msg::OBJECT_BALL, static_cast<Team>(o.team()), o.bearing(), o.range()});
   }
   return p;
 }
@@ -42,11 +42,18 @@ class TeamPoses {
     while (h.size() > 4) h.pop_front();
   }
   void forget(const std::string& id) { history_.erase(id); }
-  // True when every teammate heard from recently has published for `tick`.
-  bool have_tick(std::uint64_t tick) const {
-    for (const auto& [id, h] : history_) {
-      if (h.empty()) continue;
-      const std::uint64_t last = h.back().tick();
+  void set_roster(std::vector<std::string> teammates) { roster_ = std::move(teammates); }
+  std::size_t roster_size() const { return roster_.size(); }
+  // True when every teammate on the roster that is alive (heard from in the last ticks, or
+  // not yet heard from at the start of a run) has published for `tick`.
+  bool have_tick(std::uint64_t tick, std::uint64_t first_tick) const {
+    for (const auto& id : roster_) {
+      const auto it = history_.find(id);
+      if (it == history_.end() || it->second.empty()) {
+        if (tick < first_tick + 3) return false;
+        continue;
+      }
+      const std::uint64_t last = it->second.back().tick();
       if (last + 3 >= tick && last < tick) return false;
     }
     return true;
@@ -65,6 +72,7 @@ class TeamPoses {
 
  private:
   std::map<std::string, std::deque<msg::PoseEstimate>> history_;
+  std::vector<std::string> roster_;
 };
 
 int run(const std::string& robot, Team team, const std::string& config_path) {
@@ -91,23 +99,41 @@ int run(const std::string& robot, Team team, const std::string& config_path) {
   bool answered_any = false;
   std::uint64_t last_tick = 0;
   std::uint32_t episode = UINT32_MAX;
+  std::uint64_t episode_first_tick = 0;
   bool finished = false;
   std::deque<msg::RobotSensing> pending;
   using Clock = std::chrono::steady_clock;
-  std::optional<Clock::time_point> waiting_for_mates_since;
+  Clock::time_point waiting_for_mates_since{};  // epoch: not waiting
   constexpr auto kMaxWaitForMates = std::chrono::milliseconds(30);
+  // The referee's game state names the players; without one (a real robot with no game
+  // controller) the agent goes on after this long.
+  constexpr auto kMaxWaitForRoster = std::chrono::milliseconds(500);
+  Clock::time_point first_sensing_at{};  // the waits below count from here
+  bool roster_known = false;
 
   while (!contract::shutdown_requested() && !finished) {
     waiter.wait(pending.empty() ? std::chrono::microseconds(200000)
                                 : std::chrono::microseconds(2000));
     game->take([&](const msg::GameState& g) {
       if (g.phase() == msg::PHASE_FINISHED) finished = true;
+      std::vector<std::string> roster;
+      for (const auto& p : g.players()) {
+        const std::string id = p.robot_id().to_string();
+        if (id != robot && p.team() == static_cast<std::uint8_t>(team)) roster.push_back(id);
+      }
+      mates.set_roster(std::move(roster));
+      if (!roster_known) spdlog::debug("agent {}: roster of {} players", robot, g.players().size());
+      roster_known = true;
     });
     team_poses->take([&](const msg::PoseEstimate& p) {
-      if (p.robot_id() != robot && p.team() == static_cast<std::uint8_t>(team)) mates.add(p);
+      if (p.robot_id() != robot && p.team() == static_cast<std::uint8_t>(team)) {
+        mates.add(p);
+      }
     });
     sensing->take([&](const msg::RobotSensing& s) {
-      if (s.robot_id() == robot) pending.push_back(s);
+      if (s.robot_id() != robot) return;
+      if (first_sensing_at == Clock::time_point{}) first_sensing_at = Clock::now();
+      pending.push_back(s);
     });
     while (!pending.empty()) {
       const msg::RobotSensing s = pending.front();
@@ -116,38 +142,40 @@ int run(const std::string& robot, Team team, const std::string& config_path) {
         if (s.tick() == last_tick) cmd_out.write(last_cmd);  // the sim re-asked: same answer
         continue;
       }
-      if (s.tick() > 0 && !mates.have_tick(s.tick() - 1)) {
-        // Wait briefly for teammates' previous-tick poses (deterministic lockstep).
-        const auto now = Clock::now();
-        if (!waiting_for_mates_since) waiting_for_mates_since = now;
-        if (now - *waiting_for_mates_since < kMaxWaitForMates) break;
-        spdlog::debug("agent {}: tick {} without every teammate's previous pose", robot,
-                      s.tick());
+      const auto now = Clock::now();
+      const std::uint64_t first_tick = s.episode() != episode ? s.tick() : episode_first_tick;
+      // The referee's game state names the players (wait for it a little).
+      if (!roster_known && now - first_sensing_at < kMaxWaitForRoster) break;
+      // Teammates' previous-tick poses: a short wait keeps lockstep runs deterministic.
+      if (s.tick() > first_tick && !mates.have_tick(s.tick() - 1, first_tick)) {
+        if (waiting_for_mates_since == Clock::time_point{}) waiting_for_mates_since = now;
+        if (now - waiting_for_mates_since < kMaxWaitForMates) break;
+        spdlog::debug("agent {}: tick {} without every teammate's previous pose", robot, s.tick());
       }
-      waiting_for_mates_since.reset();
+      waiting_for_mates_since = Clock::time_point{};
       pending.pop_front();
       if (s.episode() != episode) {
         episode = s.episode();
         core.start_episode(s.episode_seed());
-        mates = TeamPoses{};
+        episode_first_tick = s.tick();
         spdlog::debug("agent {}: episode {}", robot, episode);
       }
-      mates.for_each_at_or_before(s.tick() == 0 ? 0 : s.tick() - 1,
-                                  [&](const msg::PoseEstimate& p) {
-                                    world_model::Teammate t;
-                                    t.id = p.robot_id();
-                                    t.pose = {p.pose().x(), p.pose().y(), p.pose().theta()};
-                                    t.position_sigma_m =
-                                        std::sqrt(p.covariance()[0] + p.covariance()[4]);
-                                    t.has_ball = p.has_ball();
-                                    t.stamp_s = p.stamp();
-                                    std::optional<world_model::BallBelief> b;
-                                    if (p.ball_seen()) {
-                                      b = world_model::BallBelief{
-                                          {p.ball_x(), p.ball_y()}, p.stamp() - p.ball_age(), false};
-                                    }
-                                    core.world().update_teammate(t, b);
-                                  });
+      if (s.tick() > episode_first_tick)
+        mates.for_each_at_or_before(s.tick() - 1, [&](const msg::PoseEstimate& p) {
+          // Only this episode's poses, from the previous tick.
+          if (p.tick() < episode_first_tick) return;
+          world_model::Teammate t;
+          t.id = p.robot_id();
+          t.pose = {p.pose().x(), p.pose().y(), p.pose().theta()};
+          t.position_sigma_m = std::sqrt(p.covariance()[0] + p.covariance()[4]);
+          t.has_ball = p.has_ball();
+          t.stamp_s = p.stamp();
+          std::optional<world_model::BallBelief> b;
+          if (p.ball_seen()) {
+            b = world_model::BallBelief{{p.ball_x(), p.ball_y()}, p.stamp() - p.ball_age(), false};
+          }
+          core.world().update_teammate(t, b);
+        });
       const arbiter::Decision d = core.step(to_perception(s));
       const auto& est = core.estimate();
 
@@ -178,6 +206,10 @@ int run(const std::string& robot, Team team, const std::string& config_path) {
       cmd.turn(static_cast<float>(d.turn));
       cmd.action(static_cast<std::uint8_t>(d.action));
       cmd_out.write(cmd);
+      spdlog::trace("tick {} pose {} {} {} cmd {} {} {} {} mates {} ball {}", s.tick(), est.pose.x,
+                    est.pose.y, est.pose.theta, cmd.forward(), cmd.strafe(), cmd.turn(),
+                    cmd.action(), core.world().teammates().size(),
+                    core.world().ball() ? core.world().ball()->position.x : -99.0);
       last_cmd = cmd;
       last_tick = s.tick();
       answered_any = true;
@@ -201,8 +233,9 @@ int run(const std::string& robot, Team team, const std::string& config_path) {
       status.strafe(cmd.strafe());
       status.turn(cmd.turn());
       status.action(cmd.action());
-      status.rejected_samples(
-          static_cast<std::uint32_t>(sensing->rejected() + team_poses->rejected() + game->rejected()));
+      status.teammates_known(static_cast<std::uint16_t>(core.world().teammates().size()));
+      status.rejected_samples(static_cast<std::uint32_t>(
+          sensing->rejected() + team_poses->rejected() + game->rejected()));
       status.pose_error_hint(static_cast<float>(core.world().self_sigma_m()));
       status_out.write(status);
     }

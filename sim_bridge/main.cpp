@@ -2,9 +2,9 @@
 // commands in) plus the referee's (truth, game state, control). Physics and referee live
 // in tacit_sim; this file only moves samples and keeps the clock.
 
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <fstream>
 #include <optional>
@@ -58,7 +58,9 @@ class SimBridge {
         world_(FieldModel::standard(), scenario),
         truth_out_(participant.writer(topics::kSimTruth)),
         game_out_(participant.writer(topics::kGameState)),
-        control_in_(participant.reader(topics::kSimControl)) {
+        control_in_(participant.reader(topics::kSimControl)),
+        pose_in_(participant.reader(topics::kTeamPose)),
+        status_in_(participant.reader(topics::kAgentStatus)) {
     for (const auto& r : scenario.robots) {
       sensing_out_.push_back(participant.writer(topics::kSensing, r.id));
       cmd_in_.push_back(participant.reader(topics::kCommand, r.id));
@@ -75,8 +77,9 @@ class SimBridge {
     std::vector<EpisodeResult> results;
     const auto started = Clock::now();
     double sim_time = 0;
-    for (std::uint32_t e = 0; e < static_cast<std::uint32_t>(episodes) &&
-                              !contract::shutdown_requested() && !stop_;
+    warm_up(episode_seed(seed, 0));
+    for (std::uint32_t e = 0;
+         e < static_cast<std::uint32_t>(episodes) && !contract::shutdown_requested() && !stop_;
          ++e) {
       EpisodeResult r;
       r.episode = e;
@@ -89,10 +92,9 @@ class SimBridge {
       sim_time += r.time_s;
       if (r.outcome == sim::EpisodeOutcome::kGoalFor) ++score_for_;
       if (r.outcome == sim::EpisodeOutcome::kGoalAgainst) ++score_against_;
-      publish_game(r,
-                   r.outcome == sim::EpisodeOutcome::kTimeout ? msg::PHASE_TIMEOUT
-                                                              : msg::PHASE_GOAL,
-                   outcome_name(r.outcome));
+      publish_game(
+          r, r.outcome == sim::EpisodeOutcome::kTimeout ? msg::PHASE_TIMEOUT : msg::PHASE_GOAL,
+          outcome_name(r.outcome));
       spdlog::info("episode {} seed {}: {} after {:.1f} s, {} collisions", e, r.seed,
                    outcome_name(r.outcome), r.time_s, r.collisions);
       results.push_back(r);
@@ -115,7 +117,39 @@ class SimBridge {
   }
 
  private:
-  sim::EpisodeOutcome run_lockstep(const EpisodeResult& r) {
+  // Lockstep runs are deterministic only if no early pose is lost to discovery. Before the
+  // first episode the team plays a throw-away episode until every agent reports all its
+  // teammates in its world model (every pose path works), then the real episodes start.
+  void warm_up(std::uint64_t seed) {
+    if (scenario_.clock != sim::ClockMode::kLockstep) return;
+    EpisodeResult warm;
+    warm.episode = kWarmUpEpisode;
+    warm.seed = seed;
+    world_.reset_episode(seed);
+    std::vector<int> expected(scenario_.robots.size(), 0), known(scenario_.robots.size(), -1);
+    for (std::size_t i = 0; i < scenario_.robots.size(); ++i) {
+      for (const auto& other : scenario_.robots) {
+        expected[i] += other.team == scenario_.robots[i].team && other.id != scenario_.robots[i].id;
+      }
+    }
+    const auto started = Clock::now();
+    for (int ticks = 0;; ++ticks) {
+      status_in_->take([&](const msg::AgentStatus& st) {
+        const int i = scenario_.robot_index(st.robot_id());
+        if (i >= 0) known[static_cast<std::size_t>(i)] = st.teammates_known();
+      });
+      if (ticks >= 3 && known == expected) break;
+      if (Clock::now() - started > std::chrono::seconds(10)) {
+        spdlog::warn("warm-up: not every agent sees its whole team after 10 s; going on");
+        break;
+      }
+      run_lockstep(warm, /*max_ticks=*/1);
+      if (contract::shutdown_requested() || stop_) return;
+    }
+    spdlog::debug("warm-up done after {} ticks", tick_);
+  }
+
+  sim::EpisodeOutcome run_lockstep(const EpisodeResult& r, int max_ticks = -1) {
     constexpr auto kResend = std::chrono::milliseconds(40);
     constexpr auto kWarnAfter = std::chrono::seconds(5);
     while (!contract::shutdown_requested() && !stop_) {
@@ -139,11 +173,13 @@ class SimBridge {
           warned = true;
         }
       }
+      score_estimates();
       for (std::size_t i = 0; i < last_cmd_.size(); ++i) world_.set_command(i, last_cmd_[i]);
       const auto outcome = world_.tick();
       ++tick_;
       publish_truth(r);
       if (outcome != sim::EpisodeOutcome::kRunning) return outcome;
+      if (max_ticks > 0 && --max_ticks == 0) break;
     }
     return sim::EpisodeOutcome::kRunning;
   }
@@ -211,7 +247,7 @@ class SimBridge {
   }
 
   void resend_sensing() {
-    for (std::size_t i = 0; i < sensing_.size(); ++i) {
+    for (std::size_t i = 0; i < sensing_out_.size(); ++i) {
       if (!answered_[i]) sensing_out_[i].write(sensing_[i]);
     }
   }
@@ -222,8 +258,8 @@ class SimBridge {
       cmd_in_[i]->take([&](const msg::MotionCommand& c) {
         if (c.robot_id() != scenario_.robots[i].id) return;  // not this robot's
         if (tick && c.tick() != *tick) return;               // late answer to an old tick
-        last_cmd_[i] = sim::Command{c.forward(), c.strafe(), c.turn(),
-                                    static_cast<sim::Action>(c.action())};
+        last_cmd_[i] =
+            sim::Command{c.forward(), c.strafe(), c.turn(), static_cast<sim::Action>(c.action())};
         last_cmd_time_[i] = now;
         answered_[i] = true;
       });
@@ -243,6 +279,32 @@ class SimBridge {
     return end;
   }
 
+  // Compares the agents' shared estimates for the current tick with the truth (after the
+  // first seconds of an episode, when the filters have converged): the localisation error
+  // of the whole system, as the team sees it.
+  void score_estimates() {
+    pose_in_->take([&](const msg::PoseEstimate& p) {
+      if (p.tick() != tick_ || world_.episode_time_s() < kSettle_s) return;
+      const int i = scenario_.robot_index(p.robot_id());
+      if (i < 0) return;
+      const Pose2 truth = world_.robot_pose(static_cast<std::size_t>(i));
+      pose_error_m_ += std::hypot(p.pose().x() - truth.x, p.pose().y() - truth.y);
+      heading_error_rad_ += std::abs(wrap_angle(p.pose().theta() - truth.theta));
+      ++pose_samples_;
+    });
+  }
+
+ public:
+  static constexpr double kSettle_s = 3.0;
+  double pose_error_cm_mean() const {
+    return pose_samples_ ? 100.0 * pose_error_m_ / pose_samples_ : -1;
+  }
+  double heading_error_deg_mean() const {
+    return pose_samples_ ? heading_error_rad_ / pose_samples_ * 180.0 / kPi : -1;
+  }
+  std::uint64_t pose_samples() const { return pose_samples_; }
+
+ private:
   void publish_truth(const EpisodeResult& r) {
     msg::SimTruth t;
     t.tick(tick_);
@@ -277,6 +339,12 @@ class SimBridge {
     g.score_yellow(blue_attacks ? score_against_ : score_for_);
     g.episode_time(world_.episode_time_s());
     g.last_event(event);
+    for (const auto& robot : scenario_.robots) {
+      msg::Player player;
+      player.robot_id(robot.id);
+      player.team(static_cast<std::uint8_t>(robot.team));
+      g.players().push_back(player);
+    }
     game_out_.write(g);
   }
 
@@ -298,6 +366,11 @@ class SimBridge {
   contract::Writer<msg::SimTruth> truth_out_;
   contract::Writer<msg::GameState> game_out_;
   std::unique_ptr<contract::Reader<msg::SimControl>> control_in_;
+  std::unique_ptr<contract::Reader<msg::PoseEstimate>> pose_in_;
+  std::unique_ptr<contract::Reader<msg::AgentStatus>> status_in_;
+  static constexpr std::uint32_t kWarmUpEpisode = 0xFFFFFFFFu;
+  double pose_error_m_ = 0, heading_error_rad_ = 0;
+  std::uint64_t pose_samples_ = 0;
   contract::DataWaiter waiter_;
   std::vector<msg::RobotSensing> sensing_ = std::vector<msg::RobotSensing>(16);
   std::vector<sim::Command> last_cmd_;
@@ -318,7 +391,10 @@ void write_report(const std::string& path, const sim::Scenario& scenario,
       << ", \"goals\": " << goals << ", \"sim_seconds\": " << bridge.sim_seconds()
       << ", \"wall_seconds\": " << bridge.wall_seconds()
       << ", \"realtime_factor\": " << bridge.realtime_factor()
-      << ", \"rejected_samples\": " << bridge.rejected() << ", \"results\": [";
+      << ", \"rejected_samples\": " << bridge.rejected()
+      << ", \"pose_error_cm_mean\": " << bridge.pose_error_cm_mean()
+      << ", \"heading_error_deg_mean\": " << bridge.heading_error_deg_mean()
+      << ", \"pose_samples\": " << bridge.pose_samples() << ", \"results\": [";
   for (std::size_t i = 0; i < results.size(); ++i) {
     const auto& r = results[i];
     out << (i ? ", " : "") << "{\"episode\": " << r.episode << ", \"seed\": " << r.seed
@@ -377,16 +453,18 @@ int main(int argc, char** argv) {
     const auto results = bridge.run(n, s);
     int goals = 0;
     for (const auto& r : results) goals += r.outcome == tacit::sim::EpisodeOutcome::kGoalFor;
-    fmt::print("episodes={} goals={} sim_s={:.1f} wall_s={:.2f} realtime_factor={:.1f}\n",
-               results.size(), goals, bridge.sim_seconds(), bridge.wall_seconds(),
-               bridge.realtime_factor());
+    fmt::print(
+        "episodes={} goals={} sim_s={:.1f} wall_s={:.2f} realtime_factor={:.1f} "
+        "pose_error_cm={:.1f} heading_error_deg={:.1f}\n",
+        results.size(), goals, bridge.sim_seconds(), bridge.wall_seconds(),
+        bridge.realtime_factor(), bridge.pose_error_cm_mean(), bridge.heading_error_deg_mean());
     if (!report.empty()) write_report(report, scenario, results, bridge);
     // Let reliable, transient-local 'finished' reach every agent before we go.
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     if (tacit::contract::shutdown_requested()) return 130;
-    const bool complete = static_cast<int>(results.size()) == n &&
-                          (results.empty() ||
-                           results.back().outcome != tacit::sim::EpisodeOutcome::kRunning);
+    const bool complete =
+        static_cast<int>(results.size()) == n &&
+        (results.empty() || results.back().outcome != tacit::sim::EpisodeOutcome::kRunning);
     return complete ? 0 : 1;
   } catch (const tacit::ConfigError& e) {
     fmt::print(stderr, "tacit-sim: {}\n", e.what());

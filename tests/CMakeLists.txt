@@ -7,12 +7,16 @@ function(tacit_add_test name)
   cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE TACIT_TEST_BUILD_DIR="${CMAKE_BINARY_DIR}"
+                                             TACIT_TEST_DEPLOY_DIR="${TACIT_DEPLOY_DIR}")
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 120)
   endif()
+  if(NOT T_LABELS)
+    set(T_LABELS unit)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30
-    PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}"
-    ENVIRONMENT "TACIT_DEPLOY_DIR=${TACIT_DEPLOY_DIR};TACIT_BIN_DIR=${CMAKE_BINARY_DIR}/bin")
+    PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS ${T_LABELS})
 endfunction()
 
 # tacit_add_benchmark(<name> SOURCES ... LIBS ...)

@@ -69,7 +69,8 @@
     </data_reader>
 
     <!-- Team poses: best-effort keep-last per robot (keyed); liveliness so a silent
-         teammate is noticed. -->
+         teammate is noticed. Readers keep a few per robot: in lockstep an agent must use
+         its teammates' previous-tick poses even when the next one has already arrived. -->
     <data_writer profile_name="pose_writer">
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
@@ -84,7 +85,7 @@
         <durability><kind>VOLATILE</kind></durability>
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>250000000</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>80000000</nanosec></announcement_period></liveliness>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos></topic>
     </data_reader>
 
     <!-- Motion commands: best-effort newest; the robot stops on its own when they go

@@ -16,28 +16,28 @@ namespace tacit::localization {
 
 // Tunables, loaded from the agent's YAML (`localization:` section). Units in the names.
 struct ParticleFilterParams {
-  int num_particles = 1000;              // particles kept at every step
-  double odom_trans_sigma_per_m = 0.10;  // translation noise per metre travelled
-  double odom_rot_sigma_per_rad = 0.10;  // rotation noise per radian turned
-  double odom_rot_sigma_per_m = 0.20;    // rotation noise (rad) per metre travelled
-  double odom_min_trans_sigma_m = 0.003; // floor per step, keeps the cloud alive
-  double odom_min_rot_sigma_rad = 0.006; // floor per step
-  double range_sigma_fraction = 0.08;    // range noise as a fraction of the range
-  double range_sigma_min_m = 0.02;       // range noise floor
-  double bearing_sigma_rad = 0.05;       // bearing noise
-  double alpha_slow = 0.01;              // long-term likelihood average rate (augmented MCL)
-  double alpha_fast = 0.3;               // short-term likelihood average rate
-  double max_injection_fraction = 0.20;  // at most this share of particles re-drawn per step
-  double resample_ess_fraction = 0.5;    // resample when ESS < this * N
-  std::uint64_t seed = 1;                // RNG seed (runs are reproducible)
+  int num_particles = 1000;               // particles kept at every step
+  double odom_trans_sigma_per_m = 0.20;   // translation noise per metre travelled
+  double odom_rot_sigma_per_rad = 0.20;   // rotation noise per radian turned
+  double odom_rot_sigma_per_m = 0.20;     // rotation noise (rad) per metre travelled
+  double odom_min_trans_sigma_m = 0.01;   // floor per step, keeps the cloud alive
+  double odom_min_rot_sigma_rad = 0.015;  // floor per step
+  double range_sigma_fraction = 0.10;     // range noise as a fraction of the range
+  double range_sigma_min_m = 0.02;        // range noise floor
+  double bearing_sigma_rad = 0.06;        // bearing noise
+  double alpha_slow = 0.01;               // long-term likelihood average rate (augmented MCL)
+  double alpha_fast = 0.3;                // short-term likelihood average rate
+  double max_injection_fraction = 0.20;   // at most this share of particles re-drawn per step
+  double resample_ess_fraction = 0.5;     // resample when ESS < this * N
+  std::uint64_t seed = 1;                 // RNG seed (runs are reproducible)
 
   // Reads `node` (every key optional); throws ConfigError naming file, line and key.
   static ParticleFilterParams from_config(const ConfigNode& node);
 };
 
 struct LandmarkObservation {
-  int landmark_id = 0;   // index into FieldModel::landmarks
-  double range_m = 0;    // robot frame
+  int landmark_id = 0;  // index into FieldModel::landmarks
+  double range_m = 0;   // robot frame
   double bearing_rad = 0;
 };
 
@@ -52,10 +52,11 @@ class ParticleFilter {
 
   // Particles spread uniformly over the field, headings uniform.
   void reset_uniform();
-  // Particles around a known pose.
+  // Particles around a known pose (a non-finite pose falls back to reset_uniform()).
   void reset_around(const Pose2& pose, double sigma_xy_m, double sigma_theta_rad);
 
-  // Moves every particle by the odometry increment (robot frame) plus noise.
+  // Moves every particle by the odometry increment (robot frame) plus noise. Non-finite
+  // increments, or ones longer than 10 m, are ignored.
   void predict(const Pose2& odometry_delta);
   // Weighs particles by the observations, injects random particles when the likelihood
   // drops (kidnap), and resamples when the weights degenerate. No-op when empty.
@@ -70,8 +71,6 @@ class ParticleFilter {
   const Eigen::ArrayXf& thetas() const { return theta_; }
   const Eigen::ArrayXf& weights() const { return w_; }
   const ParticleFilterParams& params() const { return params_; }
-  double dbg_slow() const { return w_slow_; }
-  double dbg_fast() const { return w_fast_; }
 
  private:
   // xoshiro256+ state (seeded by splitmix64 from params.seed).
@@ -79,10 +78,13 @@ class ParticleFilter {
   float uniform01();  // [0, 1)
   // Fills normal_ with at least 3 * size() standard normal samples (Box-Muller, vectorised).
   void fill_normal();
-  // Log-likelihood of the valid observations for one pose (scalar, for injected particles).
-  float log_likelihood(float x, float y, float theta,
-                       std::span<const LandmarkObservation> observations) const;
   bool usable(const LandmarkObservation& o) const;
+  // out[start, start + count) = log-likelihood of the usable observations for the particles
+  // (xs, ys, thetas)[start, start + count), vectorised; uses cos_, sin_, r_ there.
+  // Returns how many observations were usable (out is untouched when none).
+  int log_likelihood(std::span<const LandmarkObservation> observations, const Eigen::ArrayXf& xs,
+                     const Eigen::ArrayXf& ys, const Eigen::ArrayXf& thetas, Eigen::Index start,
+                     Eigen::Index count, Eigen::ArrayXf& out);
   // Low-variance resampling of size() - num_injected particles plus num_injected uniform
   // ones, which are weighed by the current observations relative to the mean likelihood.
   void resample(int num_injected, float log_mean_likelihood,
@@ -93,12 +95,11 @@ class ParticleFilter {
   ParticleFilterParams params_;
   Eigen::ArrayXf x_, y_, theta_, w_;
 
-  Eigen::ArrayXf log_w_;                 // log of the normalised weights
-  Eigen::ArrayXf cos_, sin_;             // per-particle heading, computed once per step
-  Eigen::ArrayXf lx_, ly_, r_, loglik_;  // per-observation scratch
-  Eigen::ArrayXf u1_, u2_, normal_;      // Box-Muller scratch
-  Eigen::ArrayXf nx_, ny_, ntheta_, nlog_w_;  // resampling targets (swapped in)
-  mutable Eigen::ArrayXf dtheta_;             // estimate() scratch
+  Eigen::ArrayXf log_w_;                        // log of the normalised weights
+  Eigen::ArrayXf cos_, sin_;                    // per-particle heading, computed once per step
+  Eigen::ArrayXf lx_, ly_, r_, loglik_;         // per-step scratch (r_ holds 1 / range)
+  Eigen::ArrayXf u1_, u2_, normal_;             // Box-Muller scratch
+  Eigen::ArrayXf nx_, ny_, ntheta_, nlog_w_;    // resampling targets (swapped in)
   std::vector<float> landmark_x_, landmark_y_;  // indexed by landmark id
   std::vector<char> landmark_known_;
   std::uint64_t rng_[4] = {0, 0, 0, 0};

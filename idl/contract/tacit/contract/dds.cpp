@@ -1,10 +1,10 @@
 #include "tacit/contract/dds.hpp"
 
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <spdlog/spdlog.h>
 
 #include <csignal>
 #include <cstdlib>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <mutex>
 #include <set>
 #include <thread>
@@ -49,8 +49,8 @@ Participant::Participant(const ParticipantOptions& options) {
       loaded.insert(file);
     }
   }
-  profile_ = options.profile.empty() ? env_or("TACIT_DDS_PROFILE", "tacit_localhost")
-                                     : options.profile;
+  profile_ =
+      options.profile.empty() ? env_or("TACIT_DDS_PROFILE", "tacit_localhost") : options.profile;
   domain_id_ = options.domain_id >= 0 ? options.domain_id
                                       : std::atoi(env_or("TACIT_DOMAIN_ID", "0").c_str());
   if (domain_id_ < 0 || domain_id_ > 232) {

@@ -3,6 +3,9 @@
 // typed writers and readers made from the topic table, and a wait that wakes on data.
 // Everything QoS comes from deploy/dds/tacit_profiles.xml.
 
+#include <atomic>
+#include <chrono>
+#include <cstdint>
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -13,10 +16,6 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-
-#include <atomic>
-#include <chrono>
-#include <cstdint>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -46,12 +45,21 @@ struct ParticipantOptions {
 
 template <typename Msg>
 class Writer {
+  using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+
  public:
   Writer() = default;
   Writer(dds::DataWriter* writer) : writer_(writer) {}
   bool write(const Msg& sample) { return writer_ && writer_->write(const_cast<Msg*>(&sample)); }
   dds::DataWriter* raw() const { return writer_; }
   explicit operator bool() const { return writer_ != nullptr; }
+  // Readers this writer has discovered and matched.
+  int matched() const {
+    dds::PublicationMatchedStatus st;
+    return writer_ && writer_->get_publication_matched_status(st) == ReturnCode::RETCODE_OK
+               ? st.current_count
+               : 0;
+  }
 
  private:
   dds::DataWriter* writer_ = nullptr;
@@ -81,6 +89,13 @@ class Reader {
     return n;
   }
   std::uint64_t rejected() const { return rejected_.load(std::memory_order_relaxed); }
+  // Writers this reader has discovered and matched.
+  int matched() const {
+    dds::SubscriptionMatchedStatus st;
+    return reader_ && reader_->get_subscription_matched_status(st) == ReturnCode::RETCODE_OK
+               ? st.current_count
+               : 0;
+  }
   dds::DataReader* raw() const { return reader_; }
   explicit operator bool() const { return reader_ != nullptr; }
 
@@ -105,7 +120,8 @@ class Participant {
   template <typename Msg, typename PubSub>
   std::unique_ptr<Reader<Msg>> reader(const Topic<Msg, PubSub>& topic,
                                       std::string_view robot = {}) {
-    return std::make_unique<Reader<Msg>>(make_reader(topic_for(topic, robot), topic.reader_profile));
+    return std::make_unique<Reader<Msg>>(
+        make_reader(topic_for(topic, robot), topic.reader_profile));
   }
 
   int domain_id() const { return domain_id_; }

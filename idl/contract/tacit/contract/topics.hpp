@@ -34,16 +34,16 @@ inline constexpr Topic<MotionCommand, MotionCommandPubSubType> kCommand{
 inline constexpr Topic<TeleopCommand, TeleopCommandPubSubType> kTeleop{
     "robot/{robot}/teleop", "teleop_writer", "teleop_reader"};
 // agent -> team (keyed by robot_id)
-inline constexpr Topic<PoseEstimate, PoseEstimatePubSubType> kTeamPose{
-    "team/pose", "pose_writer", "pose_reader"};
+inline constexpr Topic<PoseEstimate, PoseEstimatePubSubType> kTeamPose{"team/pose", "pose_writer",
+                                                                       "pose_reader"};
 // agent -> viewers, recorder
 inline constexpr Topic<AgentStatus, AgentStatusPubSubType> kAgentStatus{
     "agent/status", "telemetry_writer", "telemetry_reader"};
 // sim bridge -> viewers, evaluation
-inline constexpr Topic<SimTruth, SimTruthPubSubType> kSimTruth{
-    "sim/truth", "telemetry_writer", "telemetry_reader"};
-inline constexpr Topic<GameState, GameStatePubSubType> kGameState{
-    "sim/game_state", "state_writer", "state_reader"};
+inline constexpr Topic<SimTruth, SimTruthPubSubType> kSimTruth{"sim/truth", "telemetry_writer",
+                                                               "telemetry_reader"};
+inline constexpr Topic<GameState, GameStatePubSubType> kGameState{"sim/game_state", "state_writer",
+                                                                  "state_reader"};
 // evaluation / tools -> sim bridge
 inline constexpr Topic<SimControl, SimControlPubSubType> kSimControl{
     "sim/control", "reliable_writer", "reliable_reader"};

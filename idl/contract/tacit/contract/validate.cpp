@@ -14,7 +14,9 @@ bool finite(double v) { return std::isfinite(v); }
 bool coordinate(double v) { return finite(v) && std::abs(v) <= kMaxCoordinate; }
 bool angle(double v) { return finite(v) && std::abs(v) <= 16.0; }  // a few turns at most
 bool axis(float v) { return std::isfinite(v) && v >= -1.0f && v <= 1.0f; }
-bool pose(const msg::Pose2D& p) { return coordinate(p.x()) && coordinate(p.y()) && angle(p.theta()); }
+bool pose(const msg::Pose2D& p) {
+  return coordinate(p.x()) && coordinate(p.y()) && angle(p.theta());
+}
 bool team(std::uint8_t t) { return t == msg::TEAM_BLUE || t == msg::TEAM_YELLOW; }
 bool action(std::uint8_t a) { return a <= msg::ACTION_PASS; }
 bool range(float r) { return std::isfinite(r) && r >= 0.0f && r <= kMaxRange; }

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Runs every benchmark and writes one figure a line to <build>/bench/figures.jsonl:
+# {"name": ..., "value": ..., "unit": ...}. Called by `deploy/tacit bench`.
+set -euo pipefail
+ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+BUILD=${1:-"$ROOT/build"}
+OUT="$BUILD/bench"
+RAW="$OUT/raw"
+mkdir -p "$RAW"
+FIGURES="$OUT/figures.jsonl"
+: >"$FIGURES.tmp"
+
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
+for bench in "$OUT"/bin/bench_*; do
+  [ -x "$bench" ] || continue
+  name=$(basename "$bench")
+  echo "== $name"
+  "$bench" --benchmark_out="$RAW/$name.json" --benchmark_out_format=json
+  python3 "$ROOT/deploy/bench/collect.py" "$RAW/$name.json" >>"$FIGURES.tmp"
+done
+
+# Whole-system figures: the lockstep sim with one agent process per robot over DDS.
+echo "== lockstep run: sim + 3 agent processes"
+export TACIT_DOMAIN_ID=${TACIT_DOMAIN_ID:-231}
+"$ROOT/deploy/tacit" launch "$ROOT/deploy/scenarios/test2.yaml" --episodes 10 --seed 1 \
+  --report "$RAW/lockstep_run.json" --log-level warn
+python3 - "$RAW/lockstep_run.json" >>"$FIGURES.tmp" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+print(json.dumps({"name": "sim.lockstep_realtime_factor", "value": r["realtime_factor"],
+                  "unit": "x", "source": "test2 lockstep, %d episodes, %.0f s simulated in %.1f s"
+                  % (r["episodes"], r["sim_seconds"], r["wall_seconds"])}))
+PY
+
+mv "$FIGURES.tmp" "$FIGURES"
+echo "== figures ($FIGURES)"
+cat "$FIGURES"

@@ -1,0 +1,415 @@
+// Behaviour of the Monte Carlo localisation (sec. II) against a small simulated robot:
+// global convergence, kidnap recovery, covariance, robustness to bad sightings, config.
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "sim_robot.hpp"
+#include "tacit/localization/particle_filter.hpp"
+
+namespace tacit::localization {
+namespace {
+
+using sim::heading_error;
+using sim::position_error;
+using sim::SimRobot;
+using sim::SimRobotConfig;
+
+constexpr double kConverged_m = 0.10;
+constexpr double kDeg = kPi / 180.0;
+
+ParticleFilterParams params_with_seed(std::uint64_t seed) {
+  ParticleFilterParams p;
+  p.seed = seed;
+  return p;
+}
+
+SimRobotConfig robot_with_seed(std::uint64_t seed) {
+  SimRobotConfig c;
+  c.seed = seed;
+  return c;
+}
+
+// One control period: the robot moves and looks, the filter follows.
+PoseEstimateWithCovariance step(SimRobot& robot, ParticleFilter& pf) {
+  const sim::SimStep s = robot.step();
+  pf.predict(s.odometry);
+  pf.correct(s.observations);
+  return pf.estimate();
+}
+
+bool is_psd(const Eigen::Matrix3d& c) {
+  if (!c.isApprox(c.transpose(), 1e-12)) return false;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(c);
+  return es.eigenvalues().minCoeff() >= -1e-12;
+}
+
+// --- 1. global localisation ----------------------------------------------------------------
+
+class GlobalLocalisation : public ::testing::TestWithParam<int> {};
+
+TEST_P(GlobalLocalisation, ConvergesWithinThreeSecondsAndStays) {
+  const int seed = GetParam();
+  const FieldModel field = FieldModel::standard();
+  SimRobot robot(field, robot_with_seed(100 + seed));
+  ParticleFilter pf(field, params_with_seed(seed));
+  pf.reset_uniform();
+
+  const PoseEstimateWithCovariance initial = pf.estimate();
+  EXPECT_GT(initial.covariance(0, 0), 0.1) << "a uniform cloud must be wide";
+
+  // Converged = within 10 cm from some step on, for a minute of walking. It must be so by
+  // step 30 (3 s of sim time).
+  int converged_from = 1;
+  double worst_after = 0, worst_heading_after = 0;
+  for (int k = 1; k <= 630; ++k) {
+    const PoseEstimateWithCovariance e = step(robot, pf);
+    const double err = position_error(e.pose, robot.pose());
+    if (err >= kConverged_m) converged_from = k + 1;
+    if (k >= 30) {
+      worst_after = std::max(worst_after, err);
+      worst_heading_after = std::max(worst_heading_after, heading_error(e.pose, robot.pose()));
+    }
+  }
+  EXPECT_LE(converged_from, 30) << "not within 10 cm (for good) after 3 s of sim time";
+  EXPECT_LT(worst_after, kConverged_m);
+  EXPECT_LT(worst_heading_after, 5 * kDeg);
+  RecordProperty("converged_from_step", converged_from);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, GlobalLocalisation, ::testing::Range(0, 8));
+
+// --- 2. kidnapped robot ---------------------------------------------------------------------
+
+// Recovered = within 10 cm and staying there for 3 s. Measured over 300 seeds with the
+// default params: median 1.2 s, 90 % within 1.8 s, worst 3.9 s; hence the 5 s bound.
+constexpr int kMaxRecoverySteps = 50;
+
+// Steps after which the estimate is within 10 cm and stays there for 30 steps (a large
+// number when that does not happen within 40 s).
+int steps_to_recover(SimRobot& robot, ParticleFilter& pf) {
+  constexpr int kHold = 30;
+  int recovered_at = -1, held = 0;
+  for (int k = 1; k <= 400; ++k) {
+    const PoseEstimateWithCovariance e = step(robot, pf);
+    if (position_error(e.pose, robot.pose()) < kConverged_m) {
+      if (held++ == 0) recovered_at = k;
+      if (held >= kHold) return recovered_at;
+    } else {
+      held = 0;
+    }
+  }
+  return 1000;
+}
+
+class Kidnap : public ::testing::TestWithParam<int> {};
+
+TEST_P(Kidnap, RecoversAfterTeleport) {
+  const int seed = GetParam();
+  const FieldModel field = FieldModel::standard();
+  SimRobot robot(field, robot_with_seed(200 + seed));
+  ParticleFilter pf(field, params_with_seed(seed));
+  pf.reset_uniform();
+  PoseEstimateWithCovariance e;
+  // 10 s: converged, and the loop is at its widest (0.6 m radius).
+  for (int k = 0; k < 100; ++k) e = step(robot, pf);
+  ASSERT_LT(position_error(e.pose, robot.pose()), kConverged_m);
+
+  // Carry the robot across the field and turn it; odometry says nothing.
+  const Pose2 before = robot.pose();
+  const Pose2 after{-before.x, -before.y, wrap_angle(before.theta + 2.0)};
+  ASSERT_GT(position_error(before, after), 1.0);
+  robot.teleport(after);
+
+  e = step(robot, pf);
+  EXPECT_GT(position_error(e.pose, robot.pose()), 0.5) << "the filter cannot know yet";
+
+  const int recovered_at = steps_to_recover(robot, pf);
+  EXPECT_LE(recovered_at, kMaxRecoverySteps) << "no recovery within 5 s";
+  RecordProperty("recovery_steps", recovered_at);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, Kidnap, ::testing::Range(0, 6));
+
+TEST(KidnapWithoutInjection, IsSlower) {
+  // The same kidnap with injection switched off: the cloud only drifts over, which takes
+  // longer than the bound above (5.5 - 7.7 s over 100 seeds). Shows the bound means something.
+  const FieldModel field = FieldModel::standard();
+  SimRobot robot(field, robot_with_seed(200));
+  ParticleFilterParams p = params_with_seed(0);
+  p.max_injection_fraction = 0;
+  ParticleFilter pf(field, p);
+  pf.reset_uniform();
+  for (int k = 0; k < 100; ++k) step(robot, pf);
+  const Pose2 before = robot.pose();
+  robot.teleport({-before.x, -before.y, wrap_angle(before.theta + 2.0)});
+  EXPECT_GT(steps_to_recover(robot, pf), kMaxRecoverySteps);
+}
+
+// --- 3. covariance and heading wrap ---------------------------------------------------------
+
+TEST(ParticleFilterEstimate, CovarianceIsPsdAndShrinksWhenConverged) {
+  const FieldModel field = FieldModel::standard();
+  SimRobot robot(field, robot_with_seed(300));
+  ParticleFilter pf(field, params_with_seed(3));
+  pf.reset_uniform();
+  const Eigen::Matrix3d wide = pf.estimate().covariance;
+  EXPECT_TRUE(is_psd(wide));
+  // Uniform over 2 x 1.5 m: var(x) = 2^2 / 12, var(y) = 1.5^2 / 12.
+  EXPECT_NEAR(wide(0, 0), 4.0 / 12.0, 0.05);
+  EXPECT_NEAR(wide(1, 1), 2.25 / 12.0, 0.03);
+  EXPECT_GT(wide(2, 2), 1.0);  // headings uniform: large circular spread
+
+  PoseEstimateWithCovariance e;
+  for (int k = 0; k < 100; ++k) {
+    e = step(robot, pf);
+    ASSERT_TRUE(is_psd(e.covariance)) << "step " << k << "\n" << e.covariance;
+  }
+  EXPECT_LT(e.covariance.trace(), wide.trace() / 100);
+  EXPECT_LT(std::sqrt(e.covariance(0, 0)), 0.10);
+  EXPECT_LT(std::sqrt(e.covariance(1, 1)), 0.10);
+  EXPECT_LT(std::sqrt(e.covariance(2, 2)), 5 * kDeg);
+  // The cloud is honest about its error: the truth lies within a few sigma.
+  const double sigma_xy = std::sqrt(e.covariance(0, 0) + e.covariance(1, 1));
+  EXPECT_LT(position_error(e.pose, robot.pose()), 4 * sigma_xy + 0.02);
+}
+
+TEST(ParticleFilterEstimate, HeadingWrapsNearPi) {
+  const FieldModel field = FieldModel::standard();
+  for (const double theta : {kPi - 0.02, -kPi + 0.02, kPi}) {
+    ParticleFilter pf(field, params_with_seed(4));
+    pf.reset_around({0.3, -0.2, theta}, 0.02, 0.1);
+    const float pi = static_cast<float>(kPi) + 1e-6f;
+    EXPECT_TRUE((pf.thetas() >= -pi).all() && (pf.thetas() <= pi).all());
+    const PoseEstimateWithCovariance e = pf.estimate();
+    EXPECT_NEAR(wrap_angle(e.pose.theta - theta), 0.0, 0.02) << "theta " << theta;
+    EXPECT_GE(e.pose.theta, -kPi);
+    EXPECT_LT(e.pose.theta, kPi);
+    // Residuals are wrapped: the spread is the 0.1 rad we asked for, not ~pi.
+    EXPECT_NEAR(std::sqrt(e.covariance(2, 2)), 0.1, 0.01) << "theta " << theta;
+    EXPECT_NEAR(e.pose.x, 0.3, 0.005);
+    EXPECT_NEAR(e.pose.y, -0.2, 0.005);
+    EXPECT_TRUE(is_psd(e.covariance));
+  }
+}
+
+TEST(ParticleFilterEstimate, TracksRobotDrivingAcrossPi) {
+  // Turning on the spot through +-pi: the estimate must follow without a jump.
+  const FieldModel field = FieldModel::standard();
+  ParticleFilter pf(field, params_with_seed(5));
+  Pose2 truth{0.2, 0.1, kPi - 0.3};
+  pf.reset_around(truth, 0.01, 0.01);
+  for (int k = 0; k < 12; ++k) {
+    const Pose2 delta{0.0, 0.0, 0.05};
+    truth = truth.compose(delta);
+    pf.predict(delta);
+    std::vector<LandmarkObservation> obs;
+    for (const Landmark& lm : field.landmarks) {
+      const Polar p = polar_from(truth, lm.position);
+      obs.push_back({lm.id, p.range, p.bearing});
+    }
+    pf.correct(obs);
+    const PoseEstimateWithCovariance e = pf.estimate();
+    EXPECT_LT(heading_error(e.pose, truth), 2 * kDeg) << "step " << k;
+    EXPECT_LT(std::sqrt(e.covariance(2, 2)), 3 * kDeg) << "step " << k;
+  }
+  EXPECT_LT(truth.theta, 0) << "the test must cross pi";
+}
+
+// --- 4. bad observations ---------------------------------------------------------------------
+
+TEST(ParticleFilterCorrect, IgnoresBadObservations) {
+  const FieldModel field = FieldModel::standard();
+  SimRobot robot(field, robot_with_seed(400));
+  ParticleFilter pf(field, params_with_seed(6));
+  ParticleFilter twin(field, params_with_seed(6));  // gets only the good sightings
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const std::vector<LandmarkObservation> junk = {
+      {0, kNaN, 0.1}, {1, 1.0, kNaN}, {2, kInf, 0.0}, {3, 1.0, -kInf}, {42, 1.0, 0.2},
+      {-1, 1.0, 0.2}, {6, 0.8, -0.1}, {4, 0.0, 0.3},  {5, -1.0, 0.3},  {1, 1e30, 0.1},
+  };
+  PoseEstimateWithCovariance e;
+  for (int k = 0; k < 150; ++k) {
+    const sim::SimStep s = robot.step();
+    std::vector<LandmarkObservation> mixed = junk;
+    mixed.insert(mixed.begin() + 3, s.observations.begin(), s.observations.end());
+    pf.predict(s.odometry);
+    twin.predict(s.odometry);
+    pf.correct(mixed);
+    twin.correct(s.observations);
+    e = pf.estimate();
+    ASSERT_TRUE(e.covariance.allFinite()) << "step " << k;
+    ASSERT_TRUE(std::isfinite(e.pose.x) && std::isfinite(e.pose.y) && std::isfinite(e.pose.theta));
+  }
+  // The junk changed nothing at all: same particles as the twin, bit for bit.
+  EXPECT_TRUE((pf.xs() == twin.xs()).all());
+  EXPECT_TRUE((pf.ys() == twin.ys()).all());
+  EXPECT_TRUE((pf.thetas() == twin.thetas()).all());
+  EXPECT_TRUE((pf.weights() == twin.weights()).all());
+  EXPECT_LT(position_error(e.pose, robot.pose()), kConverged_m);
+
+  // A scan of nothing but junk (or nothing at all) leaves the filter untouched.
+  const Eigen::ArrayXf xs = pf.xs(), ws = pf.weights();
+  pf.correct(junk);
+  pf.correct({});
+  EXPECT_TRUE((pf.xs() == xs).all());
+  EXPECT_TRUE((pf.weights() == ws).all());
+
+  // Non-finite odometry is ignored too.
+  pf.predict({kNaN, 0.0, 0.0});
+  pf.predict({0.0, 0.0, kInf});
+  pf.predict({1e30, 0.0, 0.0});
+  EXPECT_TRUE((pf.xs() == xs).all());
+  EXPECT_TRUE(pf.thetas().allFinite());
+}
+
+TEST(ParticleFilterCorrect, WeightsStayNormalisedAndFinite) {
+  const FieldModel field = FieldModel::standard();
+  ParticleFilter pf(field, params_with_seed(7));
+  pf.reset_uniform();
+  // A sighting no particle can explain well (far beyond the field) must not underflow
+  // everything to zero or NaN: the log-weights are normalised stably.
+  const std::vector<LandmarkObservation> far = {{0, 50.0, 0.0}, {5, 60.0, 1.0}};
+  for (int k = 0; k < 5; ++k) {
+    pf.predict({0.01, 0.0, 0.0});
+    pf.correct(far);
+    ASSERT_TRUE(pf.weights().allFinite());
+    EXPECT_NEAR(pf.weights().sum(), 1.0, 1e-4);
+    EXPECT_TRUE((pf.weights() >= 0).all());
+    EXPECT_TRUE(pf.estimate().covariance.allFinite());
+  }
+  EXPECT_EQ(pf.size(), pf.params().num_particles);
+}
+
+// --- determinism ------------------------------------------------------------------------------
+
+TEST(ParticleFilterDeterminism, SameSeedSameParticles) {
+  const FieldModel field = FieldModel::standard();
+  auto run = [&](std::uint64_t seed) {
+    SimRobot robot(field, robot_with_seed(500));
+    ParticleFilter pf(field, params_with_seed(seed));
+    for (int k = 0; k < 50; ++k) step(robot, pf);
+    return Eigen::ArrayXf(pf.xs());
+  };
+  const Eigen::ArrayXf a = run(11), b = run(11), c = run(12);
+  EXPECT_TRUE((a == b).all());
+  EXPECT_FALSE((a == c).all());
+}
+
+TEST(ParticleFilterReset, AroundAndUniform) {
+  const FieldModel field = FieldModel::standard();
+  ParticleFilterParams p = params_with_seed(8);
+  p.num_particles = 4000;
+  ParticleFilter pf(field, p);
+  EXPECT_EQ(pf.size(), 4000);
+  pf.reset_uniform();
+  EXPECT_LE(pf.xs().abs().maxCoeff(), field.half_length());
+  EXPECT_LE(pf.ys().abs().maxCoeff(), field.half_width());
+  EXPECT_GT(pf.xs().abs().maxCoeff(), 0.95 * field.half_length());
+  EXPECT_NEAR(pf.weights().sum(), 1.0, 1e-4);
+  EXPECT_NEAR(pf.thetas().mean(), 0.0, 0.15);
+
+  pf.reset_around({-0.5, 0.25, 1.0}, 0.05, 0.1);
+  const PoseEstimateWithCovariance e = pf.estimate();
+  EXPECT_NEAR(e.pose.x, -0.5, 0.005);
+  EXPECT_NEAR(e.pose.y, 0.25, 0.005);
+  EXPECT_NEAR(e.pose.theta, 1.0, 0.01);
+  EXPECT_NEAR(std::sqrt(e.covariance(0, 0)), 0.05, 0.004);
+  EXPECT_NEAR(std::sqrt(e.covariance(1, 1)), 0.05, 0.004);
+  EXPECT_NEAR(std::sqrt(e.covariance(2, 2)), 0.1, 0.008);
+  EXPECT_NEAR(e.covariance(0, 1), 0.0, 3e-4);
+
+  // An unusable pose means "we know nothing".
+  pf.reset_around({std::nan(""), 0.0, 0.0}, 0.05, 0.1);
+  EXPECT_GT(pf.estimate().covariance(0, 0), 0.1);
+  EXPECT_TRUE(pf.xs().allFinite());
+}
+
+TEST(ParticleFilterPredict, MovesCloudByOdometryInItsFrame) {
+  const FieldModel field = FieldModel::standard();
+  ParticleFilter pf(field, params_with_seed(9));
+  Pose2 truth{0.0, 0.0, kPi / 2};
+  pf.reset_around(truth, 0.001, 0.001);
+  for (int k = 0; k < 10; ++k) {
+    pf.predict({0.03, 0.01, 0.02});
+    truth = truth.compose({0.03, 0.01, 0.02});
+  }
+  const PoseEstimateWithCovariance e = pf.estimate();
+  EXPECT_NEAR(e.pose.x, truth.x, 0.01);
+  EXPECT_NEAR(e.pose.y, truth.y, 0.01);
+  EXPECT_NEAR(e.pose.theta, truth.theta, 0.02);
+  EXPECT_LT(e.pose.x, -0.05);  // facing +y, moving "left" (+y in its frame) is -x
+  // Without observations the cloud only grows.
+  EXPECT_GT(e.covariance(0, 0) + e.covariance(1, 1), 2 * 0.001 * 0.001);
+}
+
+// --- 5. configuration -------------------------------------------------------------------------
+
+TEST(ParticleFilterParams, FromConfigAcceptsValidMap) {
+  const ConfigNode node = ConfigNode::from_string(R"(
+num_particles: 500
+odom_trans_sigma_per_m: 0.15
+bearing_sigma_rad: 0.04
+alpha_slow: 0.02
+alpha_fast: 0.25
+max_injection_fraction: 0.1
+seed: 99
+)",
+                                                  "pf.yaml");
+  const ParticleFilterParams p = ParticleFilterParams::from_config(node);
+  EXPECT_EQ(p.num_particles, 500);
+  EXPECT_DOUBLE_EQ(p.odom_trans_sigma_per_m, 0.15);
+  EXPECT_DOUBLE_EQ(p.bearing_sigma_rad, 0.04);
+  EXPECT_DOUBLE_EQ(p.alpha_slow, 0.02);
+  EXPECT_DOUBLE_EQ(p.alpha_fast, 0.25);
+  EXPECT_DOUBLE_EQ(p.max_injection_fraction, 0.1);
+  EXPECT_EQ(p.seed, 99u);
+  // Keys left out keep their defaults.
+  const ParticleFilterParams d;
+  EXPECT_DOUBLE_EQ(p.range_sigma_fraction, d.range_sigma_fraction);
+  EXPECT_DOUBLE_EQ(p.resample_ess_fraction, d.resample_ess_fraction);
+
+  const ParticleFilterParams empty =
+      ParticleFilterParams::from_config(ConfigNode::from_string("{}", "empty.yaml"));
+  EXPECT_EQ(empty.num_particles, d.num_particles);
+  EXPECT_EQ(empty.seed, d.seed);
+
+  ParticleFilter pf(FieldModel::standard(), p);
+  EXPECT_EQ(pf.size(), 500);
+}
+
+void expect_rejected(const std::string& yaml, const std::string& key) {
+  try {
+    ParticleFilterParams::from_config(ConfigNode::from_string(yaml, "pf.yaml"));
+    ADD_FAILURE() << "accepted: " << yaml;
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), key) << e.what();
+    EXPECT_EQ(e.file(), "pf.yaml");
+    EXPECT_GT(e.line(), 0);
+  }
+}
+
+TEST(ParticleFilterParams, FromConfigRejectsBadValues) {
+  expect_rejected("num_particles: 0\n", "num_particles");
+  expect_rejected("num_particles: 100.5\n", "num_particles");
+  expect_rejected("bearing_sigma_rad: -0.1\n", "bearing_sigma_rad");
+  expect_rejected("range_sigma_min_m: 0\n", "range_sigma_min_m");
+  expect_rejected("resample_ess_fraction: 1.5\n", "resample_ess_fraction");
+  expect_rejected("odom_trans_sigma_per_m: .nan\n", "odom_trans_sigma_per_m");
+  expect_rejected("alpha_fast: fast\n", "alpha_fast");
+  expect_rejected("alpha_slow: 0.5\nalpha_fast: 0.1\n", "alpha_slow");
+  expect_rejected("seed: -3\n", "seed");
+}
+
+TEST(ParticleFilterParams, FromConfigRejectsUnknownKey) {
+  expect_rejected("num_particles: 100\nnum_particle: 100\n", "num_particle");
+  expect_rejected("bearing_sigma: 0.1\n", "bearing_sigma");
+}
+
+}  // namespace
+}  // namespace tacit::localization

@@ -1,0 +1,152 @@
+// End to end: `deploy/tacit launch` starts the sim bridge and one agent process per robot,
+// they talk DDS on this machine only, the episode ends, and every process exits.
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "process.hpp"
+#include "tacit/contract/dds.hpp"
+
+namespace tacit::testing {
+namespace {
+
+namespace topics = tacit::contract::topics;
+using namespace std::chrono_literals;
+
+int unique_domain() { return 20 + static_cast<int>(getpid() % 200); }
+
+struct LaunchRun {
+  int domain = unique_domain();
+  std::string dir;
+  LaunchRun() {
+    dir = (std::filesystem::temp_directory_path() /
+           ("tacit_it_" + std::to_string(getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name()))
+              .string();
+    std::filesystem::create_directories(dir);
+  }
+  std::map<std::string, std::string> env() const {
+    return {{"TACIT_DOMAIN_ID", std::to_string(domain)}, {"TACIT_BUILD_DIR", build_dir()}};
+  }
+  std::string domain_entry() const { return "TACIT_DOMAIN_ID=" + std::to_string(domain); }
+  std::unique_ptr<ChildProcess> launch(const std::string& scenario,
+                                       std::vector<std::string> extra = {}) const {
+    std::vector<std::string> argv = {deploy_dir() + "/tacit", "launch",
+                                     deploy_dir() + "/scenarios/" + scenario};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    return std::make_unique<ChildProcess>(argv, env(), dir + "/launch.log");
+  }
+  std::string log() const { return read_file(dir + "/launch.log"); }
+};
+
+TEST(Launch, ThreeRobotLockstepEpisodeEndsAndEveryProcessExits) {
+  LaunchRun run;
+  contract::Participant observer({.name = "test_observer", .domain_id = run.domain});
+  auto statuses = observer.reader(topics::kAgentStatus);
+  auto poses = observer.reader(topics::kTeamPose);
+  const std::string report = run.dir + "/report.json";
+  auto launch = run.launch("smoke3.yaml", {"--report", report});
+
+  std::set<std::string> posed, reported;
+  std::map<std::string, int> max_teammates;
+  const auto deadline = std::chrono::steady_clock::now() + 120s;
+  while (launch->running() && std::chrono::steady_clock::now() < deadline) {
+    statuses->take([&](const msg::AgentStatus& s) {
+      reported.insert(s.robot_id());
+      max_teammates[s.robot_id()] = std::max<int>(max_teammates[s.robot_id()], s.teammates_known());
+    });
+    poses->take([&](const msg::PoseEstimate& p) { posed.insert(p.robot_id()); });
+    std::this_thread::sleep_for(5ms);
+  }
+  const auto code = launch->wait_for(1s);
+  ASSERT_TRUE(code) << "launch did not finish\n" << run.log();
+  EXPECT_EQ(*code, 0) << run.log();
+  EXPECT_EQ(posed, (std::set<std::string>{"r1", "r2", "r3"})) << run.log();
+  EXPECT_EQ(reported, (std::set<std::string>{"r1", "r2", "r3"}));
+  // r1 and r2 are teammates: each must have had the other in its world model.
+  EXPECT_GE(max_teammates["r1"], 1);
+  EXPECT_GE(max_teammates["r2"], 1);
+  EXPECT_EQ(max_teammates["r3"], 0);  // alone in its team
+  const std::string json = read_file(report);
+  EXPECT_NE(json.find("\"episodes\": 1"), std::string::npos) << json;
+  EXPECT_TRUE(processes_with_env(run.domain_entry()).empty()) << "a process outlived the launch";
+}
+
+TEST(Launch, LocalhostProfileSendsNothingOnOtherInterfaces) {
+  LaunchRun run;
+  const auto before = non_loopback_tx_packets();
+  auto launch = run.launch("smoke3.yaml");
+  const auto code = launch->wait_for(120s);
+  const auto after = non_loopback_tx_packets();
+  ASSERT_TRUE(code) << run.log();
+  ASSERT_EQ(*code, 0) << run.log();
+  for (const auto& [iface, n] : before) {
+    EXPECT_EQ(after.at(iface), n) << iface << " sent " << after.at(iface) - n << " packets";
+  }
+}
+
+TEST(Launch, SameSeedSameRun) {
+  LaunchRun run;
+  std::string reports[2];
+  for (int i = 0; i < 2; ++i) {
+    const std::string report = run.dir + "/report" + std::to_string(i) + ".json";
+    auto launch = run.launch("smoke3.yaml", {"--seed", "7", "--report", report});
+    const auto code = launch->wait_for(120s);
+    ASSERT_TRUE(code) << run.log();
+    ASSERT_EQ(*code, 0) << run.log();
+    std::string json = read_file(report);
+    // Wall time and speed differ between runs; everything else must not.
+    json = json.substr(json.find("\"results\""));
+    reports[i] = json;
+  }
+  EXPECT_EQ(reports[0], reports[1]);
+}
+
+TEST(Launch, CtrlCStopsEveryProcessCleanly) {
+  LaunchRun run;
+  auto launch = run.launch("test2_realtime.yaml");
+  std::this_thread::sleep_for(3s);
+  ASSERT_TRUE(launch->running()) << run.log();
+  launch->signal(SIGINT);
+  const auto code = launch->wait_for(5s);
+  ASSERT_TRUE(code) << "launch did not stop within 5 s of SIGINT\n" << run.log();
+  EXPECT_EQ(*code, 130) << run.log();
+  EXPECT_TRUE(processes_with_env(run.domain_entry()).empty()) << "a process outlived the launch";
+}
+
+TEST(Launch, BadScenarioIsOneClearLineAndExitTwo) {
+  LaunchRun run;
+  const std::string bad = run.dir + "/bad.yaml";
+  std::ofstream(bad) << "name: bad\nclock: sometimes\nrobots: []\n";
+  ChildProcess p({deploy_dir() + "/tacit", "launch", bad}, run.env(), run.dir + "/bad.log");
+  const auto code = p.wait_for(30s);
+  ASSERT_TRUE(code);
+  EXPECT_EQ(*code, 2);
+  const std::string out = read_file(run.dir + "/bad.log");
+  EXPECT_NE(out.find("bad.yaml"), std::string::npos) << out;
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+}
+
+TEST(Agent, BadConfigAndFlagsExitTwo) {
+  LaunchRun run;
+  const std::string bin = build_dir() + "/bin/tacit-agent";
+  const std::string bad = run.dir + "/agent.yaml";
+  std::ofstream(bad) << "controller: placeholder_attacker\nlocalization: {num_particles: -5}\n";
+  ChildProcess p({bin, "--robot", "r1", "--team", "blue", "--config", bad}, run.env(),
+                 run.dir + "/agent.log");
+  auto code = p.wait_for(30s);
+  ASSERT_TRUE(code);
+  EXPECT_EQ(*code, 2) << read_file(run.dir + "/agent.log");
+  EXPECT_NE(read_file(run.dir + "/agent.log").find("localization.num_particles"),
+            std::string::npos)
+      << read_file(run.dir + "/agent.log");
+  ChildProcess q({bin, "--robot", "R1", "--team", "blue", "--config", bad}, run.env(),
+                 run.dir + "/agent2.log");
+  code = q.wait_for(30s);
+  ASSERT_TRUE(code);
+  EXPECT_EQ(*code, 2);
+}
+
+}  // namespace
+}  // namespace tacit::testing
