@@ -30,6 +30,12 @@ r = json.load(open(sys.argv[1]))
 print(json.dumps({"name": "sim.lockstep_realtime_factor", "value": r["realtime_factor"],
                   "unit": "x", "source": "test2 lockstep, %d episodes, %.0f s simulated in %.1f s"
                   % (r["episodes"], r["sim_seconds"], r["wall_seconds"])}))
+# Localisation as the whole system sees it: the agents' shared estimates against the
+# sim's truth, robots interacting (occlusion, pushing) -- harder than the filter bench.
+for key, name, unit in (("pose_error_cm_mean", "system.pose_error_cm_mean", "cm"),
+                        ("heading_error_deg_mean", "system.heading_error_deg_mean", "deg")):
+    print(json.dumps({"name": name, "value": r[key], "unit": unit,
+                      "source": "test2 lockstep, %d pose samples" % r["pose_samples"]}))
 PY
 
 mv "$FIGURES.tmp" "$FIGURES"

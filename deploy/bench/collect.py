@@ -2,7 +2,7 @@
 """Turns Google Benchmark JSON and Tacit run reports into figures.jsonl lines.
 
 Benchmarks publish each figure as a user counter whose name contains a dot
-("pf.update_us"); the unit is the name's last '_' suffix when it is a unit.
+("pf.update_us"); the unit is the name's last '_' part that is a unit.
 """
 import json
 import sys
@@ -11,11 +11,13 @@ UNITS = {"us", "ns", "ms", "s", "cm", "deg", "m", "x", "ratio", "hz", "mb", "kb"
 
 
 def unit_of(name):
-    suffix = name.rsplit("_", 1)[-1].lower()
-    if suffix in UNITS:
-        return suffix
+    """The last unit-like '_' part of the name: pf.error_cm_mean -> cm."""
     if name.endswith("factor"):
         return "x"
+    parts = name.rsplit(".", 1)[-1].lower().split("_")
+    for part in reversed(parts):
+        if part in UNITS:
+            return part
     return ""
 
 
