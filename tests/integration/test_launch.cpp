@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <set>
 
 #include "process.hpp"
@@ -73,6 +75,47 @@ TEST(Launch, ThreeRobotLockstepEpisodeEndsAndEveryProcessExits) {
   EXPECT_TRUE(processes_with_env(run.domain_entry()).empty()) << "a process outlived the launch";
 }
 
+TEST(Launch, InvalidSamplesAreRejectedCountedAndNeverActedOn) {
+  LaunchRun run;
+  contract::Participant hostile({.name = "test_hostile", .domain_id = run.domain});
+  auto fake_pose = hostile.writer(topics::kTeamPose);
+  auto fake_cmd = hostile.writer(topics::kCommand, "r1");
+  auto statuses = hostile.reader(topics::kAgentStatus);
+  const std::string report = run.dir + "/report.json";
+  // Several episodes, so the run outlasts the hostile participant's discovery.
+  auto launch = run.launch("smoke3.yaml", {"--report", report, "--episodes", "5"});
+
+  msg::PoseEstimate bad_pose;
+  bad_pose.robot_id("r9");
+  bad_pose.team(msg::TEAM_BLUE);
+  bad_pose.pose().x(std::nan(""));
+  msg::MotionCommand bad_cmd;
+  bad_cmd.robot_id("r1");
+  bad_cmd.forward(std::numeric_limits<float>::infinity());
+  std::uint32_t rejected_by_r1 = 0;
+  int max_teammates_r1 = 0;
+  const auto deadline = std::chrono::steady_clock::now() + 120s;
+  while (launch->running() && std::chrono::steady_clock::now() < deadline) {
+    fake_pose.write(bad_pose);
+    fake_cmd.write(bad_cmd);
+    statuses->take([&](const msg::AgentStatus& st) {
+      if (st.robot_id() != "r1") return;
+      rejected_by_r1 = std::max(rejected_by_r1, st.rejected_samples());
+      max_teammates_r1 = std::max<int>(max_teammates_r1, st.teammates_known());
+    });
+    std::this_thread::sleep_for(2ms);
+  }
+  const auto code = launch->wait_for(1s);
+  ASSERT_TRUE(code) << run.log();
+  EXPECT_EQ(*code, 0) << run.log();
+  EXPECT_GT(rejected_by_r1, 0u) << "r1 never counted the NaN poses";
+  EXPECT_LE(max_teammates_r1, 1) << "the NaN robot r9 entered r1's world model";
+  const std::string json = read_file(report);
+  const auto at = json.find("\"rejected_samples\": ");
+  ASSERT_NE(at, std::string::npos) << json;
+  EXPECT_GT(std::stoll(json.substr(at + 20)), 0) << "the sim never counted the bad commands";
+}
+
 TEST(Launch, LocalhostProfileSendsNothingOnOtherInterfaces) {
   LaunchRun run;
   const auto before = non_loopback_tx_packets();
@@ -138,8 +181,7 @@ TEST(Agent, BadConfigAndFlagsExitTwo) {
   auto code = p.wait_for(30s);
   ASSERT_TRUE(code);
   EXPECT_EQ(*code, 2) << read_file(run.dir + "/agent.log");
-  EXPECT_NE(read_file(run.dir + "/agent.log").find("localization.num_particles"),
-            std::string::npos)
+  EXPECT_NE(read_file(run.dir + "/agent.log").find("localization.num_particles"), std::string::npos)
       << read_file(run.dir + "/agent.log");
   ChildProcess q({bin, "--robot", "R1", "--team", "blue", "--config", bad}, run.env(),
                  run.dir + "/agent2.log");
