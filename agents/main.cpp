@@ -75,6 +75,48 @@ class TeamPoses {
   std::vector<std::string> roster_;
 };
 
+msg::ObjectBelief belief(std::optional<Vec2> p) {
+  msg::ObjectBelief b;
+  b.valid(p.has_value());
+  if (p) {
+    b.x(p->x);
+    b.y(p->y);
+  }
+  return b;
+}
+
+// What the robot perceived and did this period, for the training log.
+msg::TrainingSample training_sample(const agent::AgentCore& core, const msg::RobotSensing& s,
+                                    const msg::MotionCommand& cmd, const std::string& behavior,
+                                    std::uint64_t seq) {
+  const auto& world = core.world();
+  msg::TrainingSample t;
+  t.robot_id(world.self_id());
+  t.sequence_number(seq);
+  t.tick(s.tick());
+  t.stamp(s.stamp());
+  t.episode(s.episode());
+  t.behavior(behavior);
+  t.pose().x(world.self_pose().x);
+  t.pose().y(world.self_pose().y);
+  t.pose().theta(world.self_pose().theta);
+  t.position_sigma(world.self_sigma_m());
+  t.holding_ball(world.holding_ball());
+  t.ball(belief(world.ball() ? std::optional<Vec2>(world.ball()->position) : std::nullopt));
+  t.ball_age(world.ball() ? static_cast<float>(world.ball_age_s()) : 0.0f);
+  const auto* mate = world.nearest_teammate();
+  t.nearest_teammate(belief(mate ? std::optional<Vec2>(mate->pose.position()) : std::nullopt));
+  t.nearest_opponent(belief(world.nearest_opponent()));
+  t.own_goal(belief(world.field().own_goal(world.team())));
+  t.enemy_goal(belief(world.field().enemy_goal(world.team())));
+  t.sideline_ref(world.field().enemy_goal(world.team()).x > 0 ? 0.0 : kPi);
+  t.forward(cmd.forward());
+  t.strafe(cmd.strafe());
+  t.turn(cmd.turn());
+  t.action(cmd.action());
+  return t;
+}
+
 int run(const std::string& robot, Team team, const std::string& config_path) {
   const FieldModel field = FieldModel::standard();
   const agent::AgentConfig config = agent::AgentConfig::load(config_path);
@@ -87,7 +129,10 @@ int run(const std::string& robot, Team team, const std::string& config_path) {
   auto cmd_out = participant.writer(topics::kCommand, robot);
   auto pose_out = participant.writer(topics::kTeamPose);
   auto status_out = participant.writer(topics::kAgentStatus);
+  auto teleop = participant.reader(topics::kTeleop, robot);
+  auto training_out = participant.writer(topics::kTrainingSample, robot);
   contract::DataWaiter waiter;
+  waiter.attach(*teleop);
   waiter.attach(*sensing);
   waiter.attach(*game);
   waiter.attach(*team_poses);
@@ -110,6 +155,13 @@ int run(const std::string& robot, Team team, const std::string& config_path) {
   constexpr auto kMaxWaitForRoster = std::chrono::milliseconds(500);
   Clock::time_point first_sensing_at{};  // the waits below count from here
   bool roster_known = false;
+  // Training mode (sec. III-D): the trainer's command is the motion command.
+  std::optional<msg::TeleopCommand> trainer;
+  Clock::time_point trainer_at{};
+  constexpr auto kTrainerStale = std::chrono::milliseconds(500);       // a person, real time
+  constexpr auto kMaxWaitForTrainer = std::chrono::milliseconds(200);  // a scripted trainer
+  Clock::time_point waiting_for_trainer_since{};
+  std::uint64_t training_seq = 0;
 
   while (!contract::shutdown_requested() && !finished) {
     waiter.wait(pending.empty() ? std::chrono::microseconds(200000)
@@ -129,6 +181,15 @@ int run(const std::string& robot, Team team, const std::string& config_path) {
       if (p.robot_id() != robot && p.team() == static_cast<std::uint8_t>(team)) {
         mates.add(p);
       }
+    });
+    teleop->take([&](const msg::TeleopCommand& t) {
+      if (t.robot_id() != robot) return;
+      if (trainer && t.sequence_number() < trainer->sequence_number() &&
+          t.stamp() <= trainer->stamp()) {
+        return;  // older than what we have
+      }
+      trainer = t;
+      trainer_at = Clock::now();
     });
     sensing->take([&](const msg::RobotSensing& s) {
       if (s.robot_id() != robot) return;
@@ -153,6 +214,13 @@ int run(const std::string& robot, Team team, const std::string& config_path) {
         spdlog::debug("agent {}: tick {} without every teammate's previous pose", robot, s.tick());
       }
       waiting_for_mates_since = Clock::time_point{};
+      // A scripted trainer in lockstep answers every tick: wait for its command.
+      if (trainer && trainer->training() && trainer->tick() > 0 && trainer->tick() < s.tick()) {
+        if (waiting_for_trainer_since == Clock::time_point{}) waiting_for_trainer_since = now;
+        if (now - waiting_for_trainer_since < kMaxWaitForTrainer) break;
+        spdlog::debug("agent {}: tick {} without the trainer's command", robot, s.tick());
+      }
+      waiting_for_trainer_since = Clock::time_point{};
       pending.pop_front();
       if (s.episode() != episode) {
         episode = s.episode();
@@ -176,7 +244,17 @@ int run(const std::string& robot, Team team, const std::string& config_path) {
           }
           core.world().update_teammate(t, b);
         });
-      const arbiter::Decision d = core.step(to_perception(s));
+      arbiter::Decision d = core.step(to_perception(s));
+      const bool training = trainer && trainer->training() &&
+                            (trainer->tick() > 0 || Clock::now() - trainer_at < kTrainerStale);
+      if (training) {
+        d = arbiter::Decision{};
+        d.forward = trainer->forward();
+        d.strafe = trainer->strafe();
+        d.turn = trainer->turn();
+        d.action = static_cast<arbiter::Action>(trainer->action());
+        d.explain({"training", "trainer", 1.0, -1, 0.0});
+      }
       const auto& est = core.estimate();
 
       msg::PoseEstimate pose;
@@ -218,7 +296,7 @@ int run(const std::string& robot, Team team, const std::string& config_path) {
       status.robot_id(robot);
       status.tick(s.tick());
       status.stamp(s.stamp());
-      status.mode("auto");
+      status.mode(training ? "training" : "auto");
       status.controller(core.controller_name());
       for (std::size_t i = 0; i < d.activation_count; ++i) {
         msg::BehaviorActivation a;
@@ -238,6 +316,10 @@ int run(const std::string& robot, Team team, const std::string& config_path) {
           sensing->rejected() + team_poses->rejected() + game->rejected()));
       status.pose_error_hint(static_cast<float>(core.world().self_sigma_m()));
       status_out.write(status);
+      if (training) {
+        training_out.write(
+            training_sample(core, s, cmd, trainer->behavior().to_string(), ++training_seq));
+      }
     }
   }
   const auto rejected = sensing->rejected() + team_poses->rejected() + game->rejected();

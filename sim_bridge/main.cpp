@@ -27,6 +27,7 @@ struct EpisodeResult {
   sim::EpisodeOutcome outcome = sim::EpisodeOutcome::kRunning;
   double time_s = 0;
   int collisions = 0;
+  bool reset = false;  // ended by a reset request, not by the referee
 };
 
 const char* outcome_name(sim::EpisodeOutcome o) {
@@ -83,10 +84,12 @@ class SimBridge {
          ++e) {
       EpisodeResult r;
       r.episode = e;
-      r.seed = episode_seed(seed, e);
+      r.seed = reset_seed_ ? *reset_seed_ : episode_seed(seed, e);
+      reset_seed_.reset();
       world_.reset_episode(r.seed);
       publish_game(r, msg::PHASE_RUNNING, "kick-off");
       r.outcome = scenario_.clock == sim::ClockMode::kLockstep ? run_lockstep(r) : run_realtime(r);
+      r.reset = r.outcome == sim::EpisodeOutcome::kRunning && reset_seed_.has_value();
       r.time_s = world_.episode_time_s();
       r.collisions = world_.collisions();
       sim_time += r.time_s;
@@ -96,9 +99,9 @@ class SimBridge {
           r, r.outcome == sim::EpisodeOutcome::kTimeout ? msg::PHASE_TIMEOUT : msg::PHASE_GOAL,
           outcome_name(r.outcome));
       spdlog::info("episode {} seed {}: {} after {:.1f} s, {} collisions", e, r.seed,
-                   outcome_name(r.outcome), r.time_s, r.collisions);
+                   r.reset ? "reset" : outcome_name(r.outcome), r.time_s, r.collisions);
       results.push_back(r);
-      if (r.outcome == sim::EpisodeOutcome::kRunning) break;  // aborted
+      if (r.outcome == sim::EpisodeOutcome::kRunning && !r.reset) break;  // aborted
     }
     wall_s_ = std::chrono::duration<double>(Clock::now() - started).count();
     sim_s_ = sim_time;
@@ -107,6 +110,7 @@ class SimBridge {
     return results;
   }
 
+  bool stopped_on_request() const { return stop_; }
   double realtime_factor() const { return wall_s_ > 0 ? sim_s_ / wall_s_ : 0; }
   double sim_seconds() const { return sim_s_; }
   double wall_seconds() const { return wall_s_; }
@@ -274,6 +278,10 @@ class SimBridge {
         spdlog::info("sim control: shutdown");
         stop_ = true;
         end = true;
+      } else if (c.command() == msg::SIM_RESET) {
+        spdlog::debug("sim control: reset with seed {}", c.seed());
+        reset_seed_ = c.seed();  // this episode ends; the next one starts from this seed
+        end = true;
       }
     });
     return end;
@@ -379,6 +387,7 @@ class SimBridge {
   std::uint64_t tick_ = 0;
   std::uint32_t score_for_ = 0, score_against_ = 0;
   bool stop_ = false;
+  std::optional<std::uint64_t> reset_seed_;
   double wall_s_ = 0, sim_s_ = 0;
 };
 
@@ -398,8 +407,8 @@ void write_report(const std::string& path, const sim::Scenario& scenario,
   for (std::size_t i = 0; i < results.size(); ++i) {
     const auto& r = results[i];
     out << (i ? ", " : "") << "{\"episode\": " << r.episode << ", \"seed\": " << r.seed
-        << ", \"outcome\": \"" << outcome_name(r.outcome) << "\", \"time_s\": " << r.time_s
-        << ", \"collisions\": " << r.collisions << "}";
+        << ", \"outcome\": \"" << (r.reset ? "reset" : outcome_name(r.outcome))
+        << "\", \"time_s\": " << r.time_s << ", \"collisions\": " << r.collisions << "}";
   }
   out << "]}\n";
   out.close();
@@ -462,9 +471,12 @@ int main(int argc, char** argv) {
     // Let reliable, transient-local 'finished' reach every agent before we go.
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     if (tacit::contract::shutdown_requested()) return 130;
+    // A shutdown requested on sim/control (a trainer that is done) is a clean end too.
     const bool complete =
-        static_cast<int>(results.size()) == n &&
-        (results.empty() || results.back().outcome != tacit::sim::EpisodeOutcome::kRunning);
+        bridge.stopped_on_request() ||
+        (static_cast<int>(results.size()) == n &&
+         (results.empty() || results.back().outcome != tacit::sim::EpisodeOutcome::kRunning ||
+          results.back().reset));
     return complete ? 0 : 1;
   } catch (const tacit::ConfigError& e) {
     fmt::print(stderr, "tacit-sim: {}\n", e.what());

@@ -1,1 +1,2 @@
 add_subdirectory(localization)
+add_subdirectory(cbr)

@@ -33,6 +33,9 @@ inline constexpr Topic<MotionCommand, MotionCommandPubSubType> kCommand{
 // teleop -> agent
 inline constexpr Topic<TeleopCommand, TeleopCommandPubSubType> kTeleop{
     "robot/{robot}/teleop", "teleop_writer", "teleop_reader"};
+// agent (in training mode) -> recorder
+inline constexpr Topic<TrainingSample, TrainingSamplePubSubType> kTrainingSample{
+    "robot/{robot}/training", "reliable_writer", "reliable_reader"};
 // agent -> team (keyed by robot_id)
 inline constexpr Topic<PoseEstimate, PoseEstimatePubSubType> kTeamPose{"team/pose", "pose_writer",
                                                                        "pose_reader"};

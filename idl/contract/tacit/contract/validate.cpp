@@ -96,4 +96,15 @@ bool is_valid(const msg::GameState& s) {
 
 bool is_valid(const msg::SimControl& s) { return s.command() <= msg::SIM_SHUTDOWN; }
 
+bool is_valid(const msg::TrainingSample& s) {
+  auto object = [](const msg::ObjectBelief& o) {
+    return !o.valid() || (coordinate(o.x()) && coordinate(o.y()));
+  };
+  return valid_robot_id(s.robot_id()) && finite(s.stamp()) && pose(s.pose()) &&
+         finite(s.position_sigma()) && object(s.ball()) && std::isfinite(s.ball_age()) &&
+         object(s.nearest_teammate()) && object(s.nearest_opponent()) && object(s.own_goal()) &&
+         object(s.enemy_goal()) && angle(s.sideline_ref()) && axis(s.forward()) &&
+         axis(s.strafe()) && axis(s.turn()) && action(s.action());
+}
+
 }  // namespace tacit::contract

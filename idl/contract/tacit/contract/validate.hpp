@@ -14,5 +14,6 @@ bool is_valid(const msg::AgentStatus& s);
 bool is_valid(const msg::SimTruth& s);
 bool is_valid(const msg::GameState& s);
 bool is_valid(const msg::SimControl& s);
+bool is_valid(const msg::TrainingSample& s);
 
 }  // namespace tacit::contract

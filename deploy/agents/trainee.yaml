@@ -1,0 +1,3 @@
+# The robot being trained: it localises and stands still until a trainer (tacit-teleop)
+# puts it in training mode, where it executes the trainer's commands.
+controller: stopped

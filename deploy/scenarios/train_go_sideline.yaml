@@ -1,0 +1,18 @@
+# Training scenario for go_sideline (deploy/tacit train; keys documented in test2.yaml).
+# The trainee r1 is driven by tacit-teleop; runs restart from varied starts when the
+# trainer asks (sim/control reset), and the trainer stops the sim when it is done.
+name: train_go_sideline
+clock: lockstep
+sensing: detections
+episodes: 100000
+episode_timeout_s: 25
+seed: 13
+attacking_team: blue
+ball:
+  start: {x: [0.85, 0.9], y: [-0.05, 0.05]}
+robots:
+  - id: r1
+    team: blue
+    config: agents/trainee.yaml
+    start: {x: [-0.85, 0.2], y: [-0.6, 0.6], theta_deg: [-120, 120]}
+    noise: {velocity_fraction: 0.05, odometry_fraction: 0.05, range_fraction: 0.05, bearing_deg: 2, detection_probability: 0.9}

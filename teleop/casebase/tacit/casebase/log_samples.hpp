@@ -1,0 +1,69 @@
+#pragma once
+// Training logs -> CBR samples -> case-base (sec. III-D), for `tacit-casebase build`.
+//
+// Each log names, in its header, the objects its behaviour was trained against
+// ("# bindings: object=ball"). The binding keys per behaviour (values are record objects:
+// ball, nearest_teammate, nearest_opponent, own_goal, enemy_goal):
+//   get_object, avoid_object: object   -> O
+//   move_in_parallel:         object   -> O2 (theta_ref from the record's sideline_ref_rad)
+//   defend_object:            object1  -> O1 (to defend), object2 -> O2 (the attacker)
+//   go_sideline:              none     (theta_ref = sideline_ref_rad, R_Y from the pose)
+// A record whose bound object is not valid in the robot's world model is skipped.
+//
+// Inputs are rounded to 0.01 cm / deg and axes to 0.001 so the case-base reads well; that
+// is far below the clustering thresholds (5 cm / deg, 0.25).
+
+#include <cstddef>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "tacit/cbr/builder.hpp"
+#include "tacit/training/training_log.hpp"
+
+namespace tacit::casebase {
+
+// The input is unusable (wrong behaviour, missing or unknown binding, no cases).
+// what() is one line naming the file.
+class BuildError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The log objects a behaviour's inputs come from.
+struct Bindings {
+  const training::ObjectState training::TrainingRecord::*object1 = nullptr;
+  const training::ObjectState training::TrainingRecord::*object2 = nullptr;
+};
+
+// Checks the log is for `b` and resolves its bindings. Throws BuildError.
+Bindings resolve_bindings(const training::TrainingLog& log, cbr::Behavior b);
+
+struct LogUse {
+  std::string path;
+  std::size_t records = 0;  // well-formed records read
+  std::size_t used = 0;     // records that became samples
+  std::size_t skipped = 0;  // bound object not valid (or pose not finite)
+  std::size_t bad_lines = 0;
+  int torn_lines = 0;
+  std::string provenance;  // the case-base header's line for this log
+};
+
+// The samples of one log, in log order. Throws BuildError (see resolve_bindings).
+std::vector<cbr::Sample> samples_from_log(const training::TrainingLog& log, cbr::Behavior b,
+                                          LogUse& use);
+
+struct BuildReport {
+  cbr::CaseBase case_base;
+  std::vector<LogUse> logs;
+  std::size_t skipped = 0;  // over all logs
+};
+
+// Reads every log (training::LogError on a bad header), checks them all before using any,
+// then filters and clusters their samples in the order given. Throws BuildError if no
+// case is left.
+BuildReport build_from_logs(std::span<const std::string> paths, cbr::Behavior b,
+                            const cbr::BuildOptions& options);
+
+}  // namespace tacit::casebase

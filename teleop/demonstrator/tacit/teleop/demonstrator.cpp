@@ -1,0 +1,134 @@
+#include "tacit/teleop/demonstrator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace tacit::teleop {
+
+namespace {
+double clamp1(double v) { return std::clamp(v, -1.0, 1.0); }
+
+const Pose2* nearest(const std::vector<Pose2>& robots, Vec2 from) {
+  const Pose2* best = nullptr;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (const Pose2& r : robots) {
+    const double d = (r.position() - from).norm();
+    if (d < best_d) best_d = d, best = &r;
+  }
+  return best;
+}
+}  // namespace
+
+Demonstrator::Demonstrator(Behavior behavior, const FieldModel& field,
+                           const DemonstratorParams& params)
+    : behavior_(behavior), field_(field), params_(params), rng_(params.seed) {}
+
+void Demonstrator::start_run(double stamp_s) {
+  seen_.clear();
+  run_started_s_ = stamp_s;
+  run_finished_ = false;
+  std::bernoulli_distribution coin(0.5);
+  sideline_side_ = coin(rng_) ? 1 : -1;
+  parallel_side_ = coin(rng_) ? 1.0 : -1.0;
+}
+
+DemoCommand Demonstrator::command(const TruthSnapshot& now) {
+  if (seen_.empty()) run_started_s_ = now.stamp_s;
+  seen_.push_back(now);
+  // React to what was seen reaction_delay_s ago.
+  while (seen_.size() > 1 && seen_[1].stamp_s <= now.stamp_s - params_.reaction_delay_s) {
+    seen_.pop_front();
+  }
+  DemoCommand c = policy(seen_.front());
+  std::normal_distribution<double> tremble(0.0, params_.axis_noise);
+  c.forward = clamp1(c.forward + tremble(rng_));
+  c.strafe = clamp1(c.strafe + tremble(rng_));
+  c.turn = clamp1(c.turn + tremble(rng_));
+  if (now.stamp_s - run_started_s_ > params_.max_run_s) run_finished_ = true;
+  return c;
+}
+
+DemoCommand Demonstrator::steer_to(const Pose2& me, Vec2 target, double face_rad,
+                                   double speed) const {
+  DemoCommand c;
+  const Vec2 local = me.to_local(target);
+  const double dist = local.norm();
+  const double heading_error = wrap_angle(face_rad - me.theta);
+  // A person does not correct small errors: a dead band, then a proportional turn.
+  c.turn = std::abs(heading_error) < 0.08 ? 0.0 : clamp1(params_.turn_gain * heading_error);
+  if (dist > 0.04) {
+    const double scale = speed * std::min(1.0, dist / 0.2);
+    c.forward = clamp1(scale * local.x / dist);
+    c.strafe = clamp1(scale * local.y / dist);
+  }
+  return c;
+}
+
+DemoCommand Demonstrator::policy(const TruthSnapshot& seen) {
+  const Pose2& me = seen.trainee;
+  const Vec2 enemy_goal = field_.enemy_goal(seen.team);
+  const double theta_ref = enemy_goal.x > 0 ? 0.0 : kPi;
+  const double forward_dir = enemy_goal.x > 0 ? 1.0 : -1.0;
+  DemoCommand c;
+  switch (behavior_) {
+    case Behavior::kGetObject: {
+      // Walk up to the ball: turn towards it, go when roughly facing it (Fig. 2a).
+      const Polar to_ball = polar_from(me, seen.ball);
+      c.turn = std::abs(to_ball.bearing) < 0.08 ? 0.0 : clamp1(params_.turn_gain * to_ball.bearing);
+      c.forward = std::abs(to_ball.bearing) < 0.5 ? (to_ball.range < 0.35 ? 0.6 : 1.0) : 0.2;
+      c.strafe = clamp1(0.6 * std::sin(to_ball.bearing));
+      if (seen.trainee_holds_ball || to_ball.range < 0.2) run_finished_ = true;
+      break;
+    }
+    case Behavior::kAvoidObject: {
+      // Walk towards the enemy goal; sidestep a robot in the way (Fig. 2b).
+      const Pose2* obstacle = nearest(seen.opponents, me.position());
+      c = steer_to(me, {enemy_goal.x, me.y}, theta_ref, 1.0);
+      if (obstacle) {
+        const Polar o = polar_from(me, obstacle->position());
+        if (o.range < 0.6 && std::abs(o.bearing) < 0.8) {
+          c.strafe = o.bearing >= 0 ? -1.0 : 1.0;
+          c.forward = o.range < 0.35 ? 0.1 : 0.4;
+        }
+        if (forward_dir * (me.x - obstacle->x) > 0.35) run_finished_ = true;  // passed it
+      }
+      break;
+    }
+    case Behavior::kGoSideline: {
+      // Into the corridor along the nearer side line, then along it towards the goal
+      // (Fig. 2c).
+      const double side = me.y >= 0 ? 1.0 : -1.0;
+      const Vec2 target{me.x + forward_dir * 0.4, side * params_.sideline_y_m};
+      c = steer_to(me, target, theta_ref, 1.0);
+      if (forward_dir * me.x > field_.half_length() - 0.3) run_finished_ = true;
+      break;
+    }
+    case Behavior::kMoveInParallel: {
+      // Keep level with the teammate at the trained distance, facing up the field (Fig. 2d).
+      const Pose2* mate = nearest(seen.teammates, me.position());
+      if (!mate) break;
+      double side = parallel_side_;
+      if (std::abs(mate->y + side * params_.parallel_distance_m) > field_.half_width() - 0.15) {
+        side = -side;  // that side is off the field
+      }
+      const Vec2 target{mate->x, mate->y + side * params_.parallel_distance_m};
+      c = steer_to(me, target, theta_ref, 1.0);
+      break;
+    }
+    case Behavior::kDefendObject: {
+      // Stand between the attacker and our goal, facing the attacker (Fig. 2e).
+      const Vec2 own_goal = field_.own_goal(seen.team);
+      const Pose2* attacker = nearest(seen.opponents, own_goal);
+      if (!attacker) break;
+      const Vec2 a = attacker->position();
+      Vec2 guard = own_goal + 0.4 * (a - own_goal);
+      guard.x = std::clamp(guard.x, -field_.half_length() + 0.15, field_.half_length() - 0.15);
+      c = steer_to(me, guard, (a - me.position()).angle(), 1.0);
+      break;
+    }
+  }
+  return c;
+}
+
+}  // namespace tacit::teleop

@@ -1,0 +1,77 @@
+#pragma once
+// The scripted demonstrator: plays the human trainer of sec. III-D for one behaviour. It
+// watches the sim's ground truth, reacts to what it saw `reaction_delay_s` ago (a person is
+// never instantaneous), steers with imperfect proportional corrections, trembles a little,
+// and ends a run (asking the sim for new, varied starts) when the run's goal is reached or
+// it has gone on too long. DDS-free: tacit-teleop feeds it truth and sends its commands.
+
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "tacit/cbr/behavior.hpp"
+#include "tacit/field.hpp"
+#include "tacit/geometry.hpp"
+
+namespace tacit::teleop {
+
+using cbr::Behavior;  // the behaviours of Table I
+
+// One moment of ground truth, as the trainer sees the field.
+struct TruthSnapshot {
+  double stamp_s = 0;
+  Pose2 trainee;
+  Team team = Team::kBlue;
+  bool trainee_holds_ball = false;
+  Vec2 ball;
+  std::vector<Pose2> teammates;
+  std::vector<Pose2> opponents;
+  std::vector<bool> opponent_holds_ball;
+};
+
+struct DemoCommand {
+  double forward = 0, strafe = 0, turn = 0;  // [-1, 1]
+  int action = 0;                            // 0 none, 1 kick, 2 pass
+};
+
+struct DemonstratorParams {
+  double reaction_delay_s = 0.2;     // acts on the truth this old (>= 0.15 s, like a person)
+  double axis_noise = 0.08;          // std dev of the hand's tremble on each axis
+  double turn_gain = 1.2;            // how hard the trainer turns per radian of error
+  double max_run_s = 20.0;           // a run that has not reached its goal ends after this
+  double parallel_distance_m = 0.6;  // move in parallel: the lateral distance trained
+  double sideline_y_m = 0.55;        // go sideline: the corridor's distance from the centre line
+  std::uint64_t seed = 1;
+};
+
+class Demonstrator {
+ public:
+  Demonstrator(Behavior behavior, const FieldModel& field, const DemonstratorParams& params);
+
+  // Feeds the truth of this moment, returns the trainer's command for it.
+  DemoCommand command(const TruthSnapshot& now);
+  // True when the run's goal is reached (or it went on too long): time for new starts.
+  bool run_finished() const { return run_finished_; }
+  // A new run began (the sim placed everything anew).
+  void start_run(double stamp_s);
+  Behavior behavior() const { return behavior_; }
+
+ private:
+  DemoCommand policy(const TruthSnapshot& seen);
+  DemoCommand steer_to(const Pose2& me, Vec2 target, double face_rad, double speed) const;
+
+  Behavior behavior_;
+  FieldModel field_;
+  DemonstratorParams params_;
+  std::mt19937_64 rng_;
+  std::deque<TruthSnapshot> seen_;  // recent truth, newest last
+  double run_started_s_ = 0;
+  bool run_finished_ = false;
+  int sideline_side_ = 1;     // which sideline this run follows (+1 left, -1 right)
+  double parallel_side_ = 1;  // which side of the teammate this run keeps
+};
+
+}  // namespace tacit::teleop

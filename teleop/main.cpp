@@ -1,0 +1,356 @@
+// tacit-teleop: the trainer's participant (sec. III-D). Drives one robot in training mode
+// from a joystick, the keyboard or the scripted demonstrator, and records every training
+// sample the robot sends back into an append-only training log.
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <random>
+
+#include "tacit/config.hpp"
+#include "tacit/contract/dds.hpp"
+#include "tacit/teleop/demonstrator.hpp"
+#include "tacit/teleop/joystick_source.hpp"
+#include "tacit/teleop/keyboard_source.hpp"
+#include "tacit/training/training_log.hpp"
+
+namespace {
+
+using namespace tacit;
+namespace msg = tacit::msg;
+namespace topics = tacit::contract::topics;
+using Clock = std::chrono::steady_clock;
+
+constexpr std::uint32_t kWarmUpEpisode = 0xFFFFFFFFu;  // the sim's throw-away first episode
+
+// What each behaviour's inputs are bound to while it is trained (Table I objects).
+std::map<std::string, std::string> default_bindings(teleop::Behavior b) {
+  switch (b) {
+    case teleop::Behavior::kGetObject:
+      return {{"object", "ball"}};
+    case teleop::Behavior::kAvoidObject:
+      return {{"object", "nearest_opponent"}};
+    case teleop::Behavior::kGoSideline:
+      return {};
+    case teleop::Behavior::kMoveInParallel:
+      return {{"object", "nearest_teammate"}};
+    case teleop::Behavior::kDefendObject:
+      return {{"object1", "own_goal"}, {"object2", "nearest_opponent"}};
+  }
+  return {};
+}
+
+training::ObjectState object(const msg::ObjectBelief& b) { return {b.valid(), b.x(), b.y()}; }
+
+training::TrainingRecord to_record(const msg::TrainingSample& s) {
+  training::TrainingRecord r;
+  r.seq = s.sequence_number();
+  r.stamp_s = s.stamp();
+  r.episode = s.episode();
+  r.robot = {s.pose().x(), s.pose().y(), s.pose().theta()};
+  r.position_sigma_m = s.position_sigma();
+  r.holding_ball = s.holding_ball();
+  r.ball = object(s.ball());
+  r.ball_age_s = s.ball_age();
+  r.nearest_teammate = object(s.nearest_teammate());
+  r.nearest_opponent = object(s.nearest_opponent());
+  r.own_goal = object(s.own_goal());
+  r.enemy_goal = object(s.enemy_goal());
+  r.sideline_ref_rad = s.sideline_ref();
+  r.forward = s.forward();
+  r.strafe = s.strafe();
+  r.turn = s.turn();
+  r.action = s.action();
+  return r;
+}
+
+// Appends every training sample of our robot to the log; counts sequence gaps.
+class Recorder {
+ public:
+  Recorder(const std::string& path, const training::TrainingLogHeader& header)
+      : log_(path, header) {}
+  void on_sample(const msg::TrainingSample& s) {
+    if (expected_ != 0 && s.sequence_number() > expected_) {
+      gaps_ += s.sequence_number() - expected_;
+      spdlog::warn("recorder: {} training sample(s) missing before #{}",
+                   s.sequence_number() - expected_, s.sequence_number());
+    }
+    if (s.sequence_number() < expected_) ++restarts_;  // the agent restarted its count
+    expected_ = s.sequence_number() + 1;
+    log_.append(to_record(s));
+  }
+  std::uint64_t written() const { return log_.written(); }
+  std::uint64_t gaps() const { return gaps_; }
+  std::uint64_t failed() const { return log_.failed(); }
+  void sync() { log_.sync(); }
+
+ private:
+  training::TrainingLogWriter log_;
+  std::uint64_t expected_ = 0;
+  std::uint64_t gaps_ = 0;
+  std::uint64_t restarts_ = 0;
+};
+
+teleop::TruthSnapshot snapshot(const msg::SimTruth& t, const std::string& robot, Team& team,
+                               bool& found) {
+  teleop::TruthSnapshot s;
+  s.stamp_s = t.stamp();
+  s.ball = {t.ball().x(), t.ball().y()};
+  found = false;
+  for (const auto& r : t.robots()) {
+    if (r.robot_id().to_string() == robot) {
+      team = static_cast<Team>(r.team());
+      found = true;
+    }
+  }
+  s.team = team;
+  for (const auto& r : t.robots()) {
+    const Pose2 p{r.pose().x(), r.pose().y(), r.pose().theta()};
+    if (r.robot_id().to_string() == robot) {
+      s.trainee = p;
+      s.trainee_holds_ball = r.holding_ball();
+    } else if (static_cast<Team>(r.team()) == team) {
+      s.teammates.push_back(p);
+    } else {
+      s.opponents.push_back(p);
+      s.opponent_holds_ball.push_back(r.holding_ball());
+    }
+  }
+  return s;
+}
+
+struct Options {
+  std::string robot, behavior, source = "demonstrator", log_path;
+  std::string device = "/dev/input/js0", joystick_config;
+  double duration_s = 420;  // sim seconds of teleoperation (the paper: 5-10 minutes)
+  std::uint64_t seed = 1;
+};
+
+training::TrainingLogHeader log_header(const Options& o, teleop::Behavior behavior,
+                                       const std::string& source) {
+  training::TrainingLogHeader header;
+  header.robot = o.robot;
+  header.behavior = o.behavior;
+  header.bindings = default_bindings(behavior);
+  header.source = source;
+  if (auto dir = std::filesystem::path(o.log_path).parent_path(); !dir.empty()) {
+    std::filesystem::create_directories(dir);
+  }
+  return header;
+}
+
+// A person with a joystick or the keyboard, against the real-time sim (or a robot).
+int run_human(const Options& o, teleop::Behavior behavior) {
+  std::unique_ptr<teleop::InputSource> source;
+  if (o.source == "joystick") {
+    teleop::JoystickParams params;
+    if (!o.joystick_config.empty()) {
+      params = teleop::JoystickParams::from_config(ConfigNode::load_file(o.joystick_config));
+    }
+    source = std::make_unique<teleop::JoystickSource>(o.device, params);
+  } else {
+    source = std::make_unique<teleop::KeyboardSource>(STDIN_FILENO);
+  }
+  Recorder recorder(o.log_path, log_header(o, behavior, o.source));
+  contract::Participant participant({.name = "tacit_teleop_" + o.robot});
+  auto samples = participant.reader(topics::kTrainingSample, o.robot);
+  auto teleop_out = participant.writer(topics::kTeleop, o.robot);
+  spdlog::info("{}: training {} on {}; {}", o.source, o.behavior, o.robot,
+               o.source == "keyboard"
+                   ? "w/s forward, a/d strafe, q/e turn, space stop, k kick, p pass, t training "
+                     "on/off, x quit"
+                   : "stick to drive, buttons kick/pass");
+  bool training = true;
+  std::uint32_t seq = 0;
+  const auto period = std::chrono::milliseconds(100);
+  auto next = Clock::now() + period;
+  int status = 0;
+  auto publish = [&](const teleop::OperatorCommand& c, bool train) {
+    msg::TeleopCommand cmd;
+    cmd.robot_id(o.robot);
+    cmd.sequence_number(++seq);
+    cmd.tick(0);  // a person in real time: the robot uses the newest
+    cmd.stamp(std::chrono::duration<double>(Clock::now().time_since_epoch()).count());
+    cmd.training(train);
+    cmd.behavior(o.behavior);
+    cmd.forward(static_cast<float>(c.forward));
+    cmd.strafe(static_cast<float>(c.strafe));
+    cmd.turn(static_cast<float>(c.turn));
+    cmd.action(static_cast<std::uint8_t>(c.action));
+    teleop_out.write(cmd);
+  };
+  while (!contract::shutdown_requested()) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(next - Clock::now());
+    const teleop::PollResult r = source->poll(std::max(left, std::chrono::milliseconds(0)));
+    samples->take([&](const msg::TrainingSample& smp) { recorder.on_sample(smp); });
+    if (!r.ok()) {
+      publish({}, training);  // stop the robot
+      spdlog::error("{}: {} ({}); stopping the robot", o.source, teleop::to_string(r.error),
+                    std::strerror(r.error_number));
+      status = 1;
+      break;
+    }
+    if (r.command.quit) break;
+    if (r.command.toggle_training) {
+      training = !training;
+      spdlog::info("training mode {}", training ? "on" : "off");
+    }
+    if (Clock::now() >= next) {
+      publish(r.command, training);
+      next += period;
+    }
+  }
+  publish({}, false);  // leave training mode, standing still
+  samples->take([&](const msg::TrainingSample& smp) { recorder.on_sample(smp); });
+  recorder.sync();
+  const std::uint64_t rejected_input = source->rejected();
+  source.reset();  // restores the terminal before the report
+  fmt::print("recorded={} gaps={} write_failures={} rejected_input={} log={}\n", recorder.written(),
+             recorder.gaps(), recorder.failed(), rejected_input, o.log_path);
+  return status != 0 ? status : (recorder.failed() == 0 ? 0 : 1);
+}
+
+int run_demonstrator(const Options& o, teleop::Behavior behavior) {
+  Recorder recorder(o.log_path,
+                    log_header(o, behavior, "demonstrator seed=" + std::to_string(o.seed)));
+
+  contract::Participant participant({.name = "tacit_teleop_" + o.robot});
+  auto truth = participant.reader(topics::kSimTruth);
+  auto game = participant.reader(topics::kGameState);
+  auto samples = participant.reader(topics::kTrainingSample, o.robot);
+  auto teleop_out = participant.writer(topics::kTeleop, o.robot);
+  auto control_out = participant.writer(topics::kSimControl);
+  contract::DataWaiter waiter;
+  waiter.attach(*truth);
+  waiter.attach(*game);
+  waiter.attach(*samples);
+
+  teleop::DemonstratorParams params;
+  params.seed = o.seed;
+  teleop::Demonstrator demo(behavior, FieldModel::standard(), params);
+  std::mt19937_64 reset_rng(o.seed * 7919 + 17);
+  spdlog::info("demonstrator training {} on {} for {:.0f} s of sim time, log {}", o.behavior,
+               o.robot, o.duration_s, o.log_path);
+
+  Team team = Team::kBlue;
+  std::uint32_t episode = UINT32_MAX;
+  std::uint32_t seq = 0;
+  double trained_s = 0, last_stamp = -1;
+  bool reset_asked = false, shutdown_sent = false, finished = false;
+  Clock::time_point shutdown_at{};
+  std::uint32_t request = 0;
+  while (!contract::shutdown_requested() && !finished) {
+    waiter.wait(std::chrono::milliseconds(100));
+    samples->take([&](const msg::TrainingSample& s) { recorder.on_sample(s); });
+    game->take([&](const msg::GameState& g) {
+      if (g.phase() == msg::PHASE_FINISHED) finished = true;
+    });
+    truth->take([&](const msg::SimTruth& t) {
+      if (t.episode() == kWarmUpEpisode || shutdown_sent) return;
+      bool found = false;
+      const teleop::TruthSnapshot snap = snapshot(t, o.robot, team, found);
+      if (!found) return;
+      if (t.episode() != episode) {
+        episode = t.episode();
+        demo.start_run(t.stamp());
+        reset_asked = false;
+        last_stamp = -1;
+      }
+      if (last_stamp >= 0) trained_s += t.stamp() - last_stamp;
+      last_stamp = t.stamp();
+      const teleop::DemoCommand c = demo.command(snap);
+      msg::TeleopCommand cmd;
+      cmd.robot_id(o.robot);
+      cmd.sequence_number(++seq);
+      cmd.tick(t.tick());
+      cmd.stamp(t.stamp());
+      cmd.training(true);
+      cmd.behavior(o.behavior);
+      cmd.forward(static_cast<float>(c.forward));
+      cmd.strafe(static_cast<float>(c.strafe));
+      cmd.turn(static_cast<float>(c.turn));
+      cmd.action(static_cast<std::uint8_t>(c.action));
+      teleop_out.write(cmd);
+      if (demo.run_finished() && !reset_asked) {
+        msg::SimControl reset;
+        reset.request_id(++request);
+        reset.command(msg::SIM_RESET);
+        reset.seed(reset_rng());
+        control_out.write(reset);
+        reset_asked = true;
+      }
+      if (trained_s >= o.duration_s) {
+        msg::SimControl stop;
+        stop.request_id(++request);
+        stop.command(msg::SIM_SHUTDOWN);
+        control_out.write(stop);
+        shutdown_sent = true;
+        shutdown_at = Clock::now();
+        spdlog::info("demonstrator: {:.0f} s trained, stopping the sim", trained_s);
+      }
+    });
+    if (shutdown_sent && Clock::now() - shutdown_at > std::chrono::seconds(5)) break;
+  }
+  samples->take([&](const msg::TrainingSample& s) { recorder.on_sample(s); });
+  recorder.sync();
+  fmt::print("recorded={} gaps={} write_failures={} trained_s={:.1f} log={}\n", recorder.written(),
+             recorder.gaps(), recorder.failed(), trained_s, o.log_path);
+  return recorder.failed() == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  tacit::contract::install_shutdown_handler();
+  CLI::App app{"tacit-teleop: train a robot by joystick, keyboard or scripted demonstrator"};
+  Options o;
+  std::string log_level = "info";
+  app.add_option("--robot", o.robot, "the robot to train, e.g. r1")->required();
+  app.add_option("--behavior", o.behavior,
+                 "get_object, avoid_object, go_sideline, move_in_parallel or defend_object")
+      ->required();
+  app.add_option("--source", o.source, "demonstrator (scripted trainer), joystick or keyboard")
+      ->check(CLI::IsMember({"demonstrator", "joystick", "keyboard"}));
+  app.add_option("--log", o.log_path, "training log to append to (default logs/<behavior>.csv)");
+  app.add_option("--duration-s", o.duration_s, "demonstrator: sim seconds of training")
+      ->check(CLI::Range(1.0, 36000.0));
+  app.add_option("--seed", o.seed, "demonstrator: seed of its noise and of the run starts");
+  app.add_option("--device", o.device, "joystick: the device (or a FIFO of js_event records)");
+  app.add_option("--joystick-config", o.joystick_config, "joystick: axis map YAML");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error");
+  CLI11_PARSE(app, argc, argv);
+  spdlog::set_level(spdlog::level::from_str(log_level));
+  spdlog::set_pattern("[%H:%M:%S.%e] [teleop " + o.robot + "] [%l] %v");
+
+  if (!tacit::contract::valid_robot_id(o.robot)) {
+    fmt::print(stderr, "tacit-teleop: --robot '{}': must match [a-z0-9_]{{1,16}}\n", o.robot);
+    return tacit::kExitBadInput;
+  }
+  const auto behavior = tacit::cbr::parse_behavior(o.behavior);
+  if (!behavior) {
+    fmt::print(stderr, "tacit-teleop: --behavior '{}': unknown behaviour\n", o.behavior);
+    return tacit::kExitBadInput;
+  }
+  if (o.log_path.empty()) o.log_path = "logs/" + o.behavior + ".csv";
+  try {
+    if (o.source == "demonstrator") return run_demonstrator(o, *behavior);
+    return run_human(o, *behavior);
+  } catch (const tacit::ConfigError& e) {
+    fmt::print(stderr, "tacit-teleop: {}\n", e.what());
+    return tacit::kExitBadInput;
+  } catch (const tacit::teleop::InputOpenError& e) {
+    fmt::print(stderr, "tacit-teleop: {}\n", e.what());
+    return tacit::kExitBadInput;
+  } catch (const tacit::training::LogError& e) {
+    fmt::print(stderr, "tacit-teleop: {}\n", e.what());
+    return tacit::kExitBadInput;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "tacit-teleop: {}\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,124 @@
+// Supervised verification: keep or drop each conflict, by policy or interactively.
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "tacit/cbr/builder.hpp"
+#include "tacit/cbr/review.hpp"
+
+namespace tacit::cbr {
+namespace {
+
+using Ids = std::vector<std::uint64_t>;
+
+Sample sample(double rho, double forward) {
+  return {InputVector{{rho, 0, 0, 0}, 2}, Output{forward, 0, 0, 0}};
+}
+
+// Hand-worked:
+//   1: rho 100 f=1     ok
+//   2: rho 103 f=-1    conflict with 1
+//   3: rho 107 f=0.5   conflict with 2 only (7 from case 1)
+//   4: rho 200 f=1     ok
+//   5: rho 202 f=-1    conflict with 4
+CaseBase conflicted() {
+  CaseBase cb = build_case_base(Behavior::kGetObject,
+                                std::vector{sample(100, 1), sample(103, -1), sample(107, 0.5),
+                                            sample(200, 1), sample(202, -1)},
+                                {});
+  EXPECT_EQ(cb.cases.size(), 5u);
+  EXPECT_EQ(cb.cases[1].conflicts_with, (Ids{1}));
+  EXPECT_EQ(cb.cases[2].conflicts_with, (Ids{2}));
+  EXPECT_EQ(cb.cases[4].conflicts_with, (Ids{4}));
+  return cb;
+}
+
+Ids ids(const CaseBase& cb) {
+  Ids out;
+  for (const Case& c : cb.cases) out.push_back(c.id);
+  return out;
+}
+
+TEST(ReviewPolicy, Parse) {
+  EXPECT_EQ(parse_review_policy("keep-all"), ReviewPolicy::kKeepAll);
+  EXPECT_EQ(parse_review_policy("drop-all"), ReviewPolicy::kDropAll);
+  EXPECT_EQ(parse_review_policy("keep-first"), ReviewPolicy::kKeepFirst);
+  EXPECT_FALSE(parse_review_policy("keep").has_value());
+}
+
+TEST(ReviewPolicy, KeepAll) {
+  CaseBase cb = conflicted();
+  const ReviewSummary s = apply_review_policy(cb, ReviewPolicy::kKeepAll);
+  EXPECT_EQ(s.kept, 3u);
+  EXPECT_EQ(s.dropped, 0u);
+  EXPECT_EQ(ids(cb), (Ids{1, 2, 3, 4, 5}));
+  EXPECT_EQ(cb.count(ReviewFlag::kConflictKept), 3u);
+  EXPECT_EQ(cb.count(ReviewFlag::kConflictUnreviewed), 0u);
+  EXPECT_EQ(cb.reviewed_kept, 3u);
+  // A second review finds nothing left to decide.
+  EXPECT_EQ(apply_review_policy(cb, ReviewPolicy::kDropAll).dropped, 0u);
+}
+
+TEST(ReviewPolicy, DropAll) {
+  CaseBase cb = conflicted();
+  const ReviewSummary s = apply_review_policy(cb, ReviewPolicy::kDropAll);
+  EXPECT_EQ(s.dropped, 3u);
+  EXPECT_EQ(ids(cb), (Ids{1, 4}));
+  EXPECT_EQ(cb.reviewed_dropped, 3u);
+  EXPECT_EQ(cb.counts.conflicts, 3u);  // the build's tally is history, not the current state
+}
+
+// Case 2 loses to case 1 (kept); with 2 gone, case 3 has no remaining rival and stays;
+// case 5 loses to case 4.
+TEST(ReviewPolicy, KeepFirst) {
+  CaseBase cb = conflicted();
+  const ReviewSummary s = apply_review_policy(cb, ReviewPolicy::kKeepFirst);
+  EXPECT_EQ(s.kept, 1u);
+  EXPECT_EQ(s.dropped, 2u);
+  EXPECT_EQ(ids(cb), (Ids{1, 3, 4}));
+  EXPECT_EQ(cb.cases[1].review, ReviewFlag::kConflictKept);
+}
+
+TEST(ReviewInteractive, AsksAboutEachConflict) {
+  CaseBase cb = conflicted();
+  std::istringstream in("k\nwhat\nd\ns\n");  // keep 2, (re-ask), drop 3, skip 5
+  std::ostringstream out;
+  const ReviewSummary s = review_interactive(cb, in, out);
+  EXPECT_EQ(s.kept, 1u);
+  EXPECT_EQ(s.dropped, 1u);
+  EXPECT_EQ(s.undecided, 1u);
+  EXPECT_EQ(ids(cb), (Ids{1, 2, 4, 5}));
+  EXPECT_EQ(cb.cases[1].review, ReviewFlag::kConflictKept);
+  EXPECT_EQ(cb.cases[3].review, ReviewFlag::kConflictUnreviewed);
+  const std::string text = out.str();
+  EXPECT_NE(text.find("conflict 1 of 3"), std::string::npos) << text;
+  EXPECT_NE(text.find("case 2: O_rho=103 cm, O_theta=0 deg -> forward=-1"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("vs case 1: O_rho=100 cm"), std::string::npos) << text;
+  EXPECT_NE(text.find("please answer k, d, s or q"), std::string::npos) << text;
+}
+
+TEST(ReviewInteractive, QuitAndEndOfInputKeepTheRestUnreviewed) {
+  CaseBase cb = conflicted();
+  std::istringstream quit("d\nq\n");
+  std::ostringstream out;
+  ReviewSummary s = review_interactive(cb, quit, out);
+  EXPECT_EQ(s.dropped, 1u);
+  EXPECT_EQ(s.undecided, 2u);
+  EXPECT_EQ(ids(cb), (Ids{1, 3, 4, 5}));
+
+  std::istringstream eof("");
+  s = review_interactive(cb, eof, out);
+  EXPECT_EQ(s.undecided, 2u);
+  EXPECT_EQ(cb.count(ReviewFlag::kConflictUnreviewed), 2u);
+  // Case 3's rival (2) was dropped: the prompt says so.
+  std::istringstream keep("k\n");
+  std::ostringstream out2;
+  review_interactive(cb, keep, out2);
+  EXPECT_NE(out2.str().find("vs case 2 (no longer in the case-base)"), std::string::npos)
+      << out2.str();
+}
+
+}  // namespace
+}  // namespace tacit::cbr

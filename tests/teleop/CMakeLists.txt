@@ -1,0 +1,3 @@
+add_subdirectory(log)
+add_subdirectory(input)
+add_subdirectory(casebase)
