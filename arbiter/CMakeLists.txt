@@ -1,5 +1,10 @@
-# The upper layer (sec. III-E). For now it holds only the PLACEHOLDER analytical
-# controller that closes the loop until the learnt CBR behaviours and the arbiter land.
-add_library(tacit_arbiter STATIC tacit/arbiter/placeholder_controller.cpp)
+# The upper layer (sec. III-E): object bindings, the analytical avoid collision, a learnt
+# behaviour driving alone, and the PLACEHOLDER analytical controller that closes the loop
+# until the arbiter proper lands.
+add_library(tacit_arbiter STATIC
+  tacit/arbiter/avoid_collision.cpp
+  tacit/arbiter/bindings.cpp
+  tacit/arbiter/learnt_behavior_controller.cpp
+  tacit/arbiter/placeholder_controller.cpp)
 target_include_directories(tacit_arbiter PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(tacit_arbiter PUBLIC tacit_world_model tacit_common)
+target_link_libraries(tacit_arbiter PUBLIC tacit_cbr tacit_world_model tacit_common)

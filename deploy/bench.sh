@@ -38,6 +38,30 @@ for key, name, unit in (("pose_error_cm_mean", "system.pose_error_cm_mean", "cm"
                       "source": "test2 lockstep, %d pose samples" % r["pose_samples"]}))
 PY
 
+# The shipped case-bases (deploy/tacit train): counts at each stage, from their headers.
+python3 - "$ROOT/deploy/casebases" >>"$FIGURES.tmp" <<'PY'
+import json, os, re, sys
+folder = sys.argv[1]
+for name in sorted(os.listdir(folder)):
+    if not name.endswith(".csv"):
+        continue
+    behavior = name[:-4]
+    counts, cases = {}, 0
+    with open(os.path.join(folder, name)) as f:
+        for line in f:
+            if line.startswith("# counts:"):
+                counts = dict(kv.split("=") for kv in line[len("# counts:"):].split())
+            elif line and line[0].isdigit():
+                cases += 1
+    for stage in ("raw", "clustered", "conflicts"):
+        if stage in counts:
+            print(json.dumps({"name": "casebase.%s.%s" % (behavior, stage),
+                              "value": int(counts[stage]), "unit": "cases",
+                              "source": "deploy/casebases/" + name}))
+    print(json.dumps({"name": "casebase.%s.shipped" % behavior, "value": cases,
+                      "unit": "cases", "source": "after review, deploy/casebases/" + name}))
+PY
+
 mv "$FIGURES.tmp" "$FIGURES"
 echo "== figures ($FIGURES)"
 cat "$FIGURES"

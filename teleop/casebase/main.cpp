@@ -57,6 +57,7 @@ struct BuildArgs {
   double input_threshold = cbr::Thresholds{}.input;
   double output_threshold = cbr::Thresholds{}.output;
   std::vector<std::string> scales;  // NAME=VALUE
+  double max_sigma_m = casebase::LogFilter{}.max_position_sigma_m;
 };
 
 int run_build(const BuildArgs& a) {
@@ -95,7 +96,8 @@ int run_build(const BuildArgs& a) {
   }
   casebase::BuildReport report;
   try {
-    report = casebase::build_from_logs(a.logs, *behavior, opt);
+    report = casebase::build_from_logs(a.logs, *behavior, opt,
+                                       casebase::LogFilter{.max_position_sigma_m = a.max_sigma_m});
   } catch (const training::LogError& e) {
     throw BadInput(e.what());
   } catch (const casebase::BuildError& e) {
@@ -122,8 +124,9 @@ int run_review(const std::string& path, const std::string& policy_name) {
     s = cbr::apply_review_policy(cb, *cbr::parse_review_policy(policy_name));
   } else {
     if (!::isatty(STDIN_FILENO)) {
-      throw BadInput("review: stdin is not a terminal; choose --policy keep-all, drop-all or "
-                     "keep-first");
+      throw BadInput(
+          "review: stdin is not a terminal; choose --policy keep-all, drop-all or "
+          "keep-first");
     }
     s = cbr::review_interactive(cb, std::cin, std::cout);
   }
@@ -220,6 +223,11 @@ int main(int argc, char** argv) {
       ->add_option("--output-threshold", build.output_threshold,
                    "clustering: outputs closer than this (axes in [-1, 1]) are similar")
       ->check(CLI::Range(1e-9, 2.0));
+  build_cmd
+      ->add_option("--max-sigma-m", build.max_sigma_m,
+                   "skip records whose own position sigma is above this (m): the robot did not "
+                   "know where it was yet")
+      ->check(CLI::Range(0.0, 100.0));
   build_cmd->add_option("--scale", build.scales,
                         "NAME=VALUE: retrieval divides input NAME by VALUE (default 1)");
 
@@ -249,6 +257,10 @@ int main(int argc, char** argv) {
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
     std::string what = e.what();
     std::replace(what.begin(), what.end(), '\n', ' ');
+    const std::vector<std::string> rest = app.remaining();
+    if (app.get_subcommands().empty() && !rest.empty()) {
+      what = "unknown subcommand '" + rest.front() + "' (build, review, show or stats)";
+    }
     fmt::print(stderr, "{}: {} (see --help)\n", kProgram, what);
     return kExitBadInput;
   }

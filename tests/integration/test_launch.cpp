@@ -171,6 +171,22 @@ TEST(Launch, BadScenarioIsOneClearLineAndExitTwo) {
   EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
 }
 
+// Issue 3: the shipped get object case-base, driving a robot alone from 50 seeded starts
+// anywhere on the field facing anywhere, reaches the ball in at least 95 % of them.
+TEST(LearntBehaviors, GetObjectReachesTheBallFromSeededStarts) {
+  LaunchRun run;
+  const std::string report = run.dir + "/report.json";
+  auto launch = run.launch("eval_get_object.yaml", {"--report", report});
+  const auto code = launch->wait_for(240s);
+  ASSERT_TRUE(code) << run.log();
+  ASSERT_EQ(*code, 0) << run.log();
+  const std::string json = read_file(report);
+  const auto episodes = std::stoi(json.substr(json.find("\"episodes\": ") + 12));
+  const auto goals = std::stoi(json.substr(json.find("\"goals\": ") + 9));
+  EXPECT_EQ(episodes, 50);
+  EXPECT_GE(goals, 48) << "reached the ball in " << goals << " of " << episodes << " starts";
+}
+
 TEST(Agent, BadConfigAndFlagsExitTwo) {
   LaunchRun run;
   const std::string bin = build_dir() + "/bin/tacit-agent";

@@ -21,7 +21,7 @@ PlaceholderParams PlaceholderParams::from_config(const ConfigNode& root) {
   } else {
     root.fail("controller",
               "unknown controller '" + controller +
-                  "' (expected placeholder_attacker, placeholder_defender or stopped)");
+                  "' (expected learnt_behavior, placeholder_attacker, placeholder_defender or stopped)");
   }
   if (auto n = root.maybe_child("placeholder")) {
     n->expect_only({"turn_gain", "aligned_rad", "kick_distance_m", "kick_aligned_rad",

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "tacit/arbiter/controller.hpp"
 #include "tacit/arbiter/decision.hpp"
 #include "tacit/config.hpp"
 #include "tacit/world_model/world_model.hpp"
@@ -28,11 +29,11 @@ struct PlaceholderParams {
   static PlaceholderParams from_config(const ConfigNode& root);
 };
 
-class PlaceholderController {
+class PlaceholderController final : public Controller {
  public:
   explicit PlaceholderController(const PlaceholderParams& params) : params_(params) {}
-  Decision decide(const world_model::WorldModel& world) const;
-  const char* name() const;
+  Decision decide(const world_model::WorldModel& world) const override;
+  const char* name() const override;
 
  private:
   Decision drive_to(const world_model::WorldModel& world, Vec2 target, double face_rad) const;

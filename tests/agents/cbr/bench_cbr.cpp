@@ -31,7 +31,7 @@ double seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 // drives the robot to the ball from varied starts on the 2.0 x 1.5 m field, every 100 ms,
 // steering with some lag and noise, then the paper's filtering and clustering run.
 CaseBase realistic_get_object_case_base() {
-  constexpr double kSpeedMS = 0.15;   // an ERS-7 walks at about this speed
+  constexpr double kSpeedMS = 0.15;  // an ERS-7 walks at about this speed
   constexpr double kTurnRadS = 0.6;
   constexpr int kRuns = 3;
   std::mt19937_64 rng(20240611);
@@ -119,7 +119,8 @@ void BM_Query1M(benchmark::State& state) {
   std::uint64_t n = 0;
   for (auto _ : state) {
     const auto t0 = Clock::now();
-    for (std::size_t i = 0; i < kQueries; ++i) benchmark::DoNotOptimize(data.index.nearest(data.query(i)));
+    for (std::size_t i = 0; i < kQueries; ++i)
+      benchmark::DoNotOptimize(data.index.nearest(data.query(i)));
     total_s += seconds(Clock::now() - t0);
     n += kQueries;
   }
@@ -165,7 +166,8 @@ void BM_VsNanoflann1M(benchmark::State& state) {
   double ours_s = 0, nano_s = 0;
   for (auto _ : state) {
     auto t0 = Clock::now();
-    for (std::size_t i = 0; i < kQueries; ++i) benchmark::DoNotOptimize(data.index.nearest(data.query(i)));
+    for (std::size_t i = 0; i < kQueries; ++i)
+      benchmark::DoNotOptimize(data.index.nearest(data.query(i)));
     ours_s += seconds(Clock::now() - t0);
     t0 = Clock::now();
     for (std::size_t i = 0; i < kQueries; ++i) {

@@ -36,8 +36,8 @@ TEST(NullFilter, AllAxesBelowEpsilonAndNoAction) {
 }
 
 TEST(NullFilter, DropsNullCasesAndCountsStages) {
-  const CaseBase cb = build({sample(10, 0, 0.0), sample(50, 0, 0.5), sample(90, 0, 0.01, 0.02),
-                             sample(130, 0, 0, 0, 2)});
+  const CaseBase cb = build(
+      {sample(10, 0, 0.0), sample(50, 0, 0.5), sample(90, 0, 0.01, 0.02), sample(130, 0, 0, 0, 2)});
   EXPECT_EQ(cb.counts.raw, 4u);
   EXPECT_EQ(cb.counts.filtered, 2u);
   EXPECT_EQ(cb.counts.clustered, 2u);
@@ -157,6 +157,16 @@ TEST(Clustering, AnglesWrapInDistances) {
   const std::vector<InputColumn> side = CaseBase::for_behavior(Behavior::kGoSideline).inputs;
   const InputVector e{{0, 178, 0, 0}, 2}, f{{0, -178, 0, 0}, 2};
   EXPECT_DOUBLE_EQ(input_distance(e, f, side), 356);
+}
+
+TEST(Clustering, SampleIdsBecomeCaseIds) {
+  std::vector<Sample> s = {sample(100, 0, 1), sample(100, 0, 0), sample(150, 0, 1)};
+  s[0].id = 7;
+  s[1].id = 9;
+  s[2].id = 30;
+  EXPECT_EQ(ids(build(s)), (Ids{7, 30}));
+  s[2].id = 9;
+  EXPECT_THROW(build(s), std::invalid_argument);
 }
 
 TEST(Clustering, CustomThresholdsAndScales) {

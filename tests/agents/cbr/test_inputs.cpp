@@ -72,8 +72,8 @@ TEST(ComputeInputs, GetObjectPolarRelativeToHeading) {
 
 TEST(ComputeInputs, GoSideline) {
   // Moving right (theta_ref 0) while facing -y: turn +90 deg; 40 cm above the centre line.
-  InputVector in = compute_inputs(
-      Behavior::kGoSideline, {.robot = {0.3, 0.4, -kPi / 2}, .theta_ref_rad = 0});
+  InputVector in =
+      compute_inputs(Behavior::kGoSideline, {.robot = {0.3, 0.4, -kPi / 2}, .theta_ref_rad = 0});
   ASSERT_EQ(in.size, 2u);
   EXPECT_NEAR(in[0], 90.0, 1e-9);
   EXPECT_NEAR(in[1], 40.0, 1e-9);
@@ -85,11 +85,11 @@ TEST(ComputeInputs, GoSideline) {
 }
 
 TEST(ComputeInputs, MoveInParallelUsesObject2) {
-  const InputVector in = compute_inputs(Behavior::kMoveInParallel,
-                                        {.robot = {0.2, -0.1, deg_to_rad(30)},
-                                         .object1 = {9, 9},  // unused
-                                         .object2 = {0.5, 0.6},
-                                         .theta_ref_rad = 0});
+  const InputVector in =
+      compute_inputs(Behavior::kMoveInParallel, {.robot = {0.2, -0.1, deg_to_rad(30)},
+                                                 .object1 = {9, 9},  // unused
+                                                 .object2 = {0.5, 0.6},
+                                                 .theta_ref_rad = 0});
   ASSERT_EQ(in.size, 3u);
   EXPECT_NEAR(in[0], -30.0, 1e-9);
   EXPECT_NEAR(in[1], 30.0, 1e-9);  // field frame, not robot frame
@@ -97,9 +97,9 @@ TEST(ComputeInputs, MoveInParallelUsesObject2) {
 }
 
 TEST(ComputeInputs, DefendObjectFieldFrameDifferences) {
-  const InputVector in = compute_inputs(
-      Behavior::kDefendObject,
-      {.robot = {-0.5, 0.25, 2.0}, .object1 = {-1.0, 0.0}, .object2 = {0.1, -0.3}});
+  const InputVector in =
+      compute_inputs(Behavior::kDefendObject,
+                     {.robot = {-0.5, 0.25, 2.0}, .object1 = {-1.0, 0.0}, .object2 = {0.1, -0.3}});
   ASSERT_EQ(in.size, 4u);
   EXPECT_NEAR(in[0], -50.0, 1e-9);
   EXPECT_NEAR(in[1], -25.0, 1e-9);

@@ -86,7 +86,7 @@ TEST_P(RetrievalMatchesBruteForce, OnRandomData) {
     for (std::size_t d = 0; d < rc.dims; ++d) {
       q[d] = draw(d);
       if (dims[d].angle && t % 3 == 0) q[d] = seam(rng) * (t % 2 ? 1 : -1);  // near the seam,
-      if (!dims[d].angle && t % 7 == 0) q[d] *= 2;  // and outside the data
+      if (!dims[d].angle && t % 7 == 0) q[d] *= 2;                           // and outside the data
     }
     const Match tree = index.nearest(q);
     const Match scan = index.nearest_brute_force(q);
@@ -95,15 +95,15 @@ TEST_P(RetrievalMatchesBruteForce, OnRandomData) {
     // Reference by a plain loop over the original rows.
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < n; ++i) {
-      best = std::min(best, reference_distance(q, std::span(points).subspan(i * rc.dims, rc.dims),
-                                               dims));
+      best = std::min(best,
+                      reference_distance(q, std::span(points).subspan(i * rc.dims, rc.dims), dims));
     }
     const double tol = 1e-9 * (1 + best);
     EXPECT_NEAR(tree.distance, best, tol) << "query " << t;
     EXPECT_NEAR(scan.distance, best, tol) << "query " << t;
-    EXPECT_NEAR(reference_distance(q, std::span(points).subspan(tree.index * rc.dims, rc.dims),
-                                   dims),
-                tree.distance, tol);
+    EXPECT_NEAR(
+        reference_distance(q, std::span(points).subspan(tree.index * rc.dims, rc.dims), dims),
+        tree.distance, tol);
     if (tree.index != scan.index) {  // a tie
       EXPECT_NEAR(tree.distance, scan.distance, tol);
     }
@@ -124,7 +124,8 @@ TEST(Retrieval, AngleSeam) {
   const std::vector<double> points = {50, 179, 50, -150, 80, 0};
   const DimensionSpec dims[] = {{1, false}, {1, true}};
   for (std::size_t brute_below : {0, 100}) {
-    const NearestNeighborIndex index(points, dims, {.leaf_size = 1, .brute_force_below = brute_below});
+    const NearestNeighborIndex index(points, dims,
+                                     {.leaf_size = 1, .brute_force_below = brute_below});
     const double q[] = {50, -179};
     const Match m = index.nearest(q);
     EXPECT_EQ(m.index, 0u);
@@ -252,10 +253,10 @@ TEST(LearntBehavior, LoadsAFile) {
   const std::string path = (std::filesystem::temp_directory_path() /
                             ("tacit_learnt_" + std::to_string(::getpid()) + ".csv"))
                                .string();
-  write_case_base(path, build_case_base(Behavior::kGoSideline,
-                                        std::vector{Sample{InputVector{{10, 20, 0, 0}, 2},
-                                                           Output{0.5, 0.5, 0, 0}}},
-                                        {}));
+  write_case_base(
+      path, build_case_base(
+                Behavior::kGoSideline,
+                std::vector{Sample{InputVector{{10, 20, 0, 0}, 2}, Output{0.5, 0.5, 0, 0}}}, {}));
   const LearntBehavior behavior = LearntBehavior::load(path);
   std::filesystem::remove(path);
   EXPECT_EQ(behavior.behavior(), Behavior::kGoSideline);

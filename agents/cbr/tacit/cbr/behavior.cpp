@@ -13,8 +13,8 @@ constexpr InputSpec kRefMinusHeading{"theta_ref-R_theta", "deg", true};
 
 constexpr std::array<InputSpec, 2> kObjectPolar = {kORho, kOTheta};
 constexpr std::array<InputSpec, 2> kGoSideline = {kRefMinusHeading, InputSpec{"R_Y", "cm"}};
-constexpr std::array<InputSpec, 3> kMoveInParallel = {
-    kRefMinusHeading, InputSpec{"O2_X-R_X", "cm"}, InputSpec{"O2_Y-R_Y", "cm"}};
+constexpr std::array<InputSpec, 3> kMoveInParallel = {kRefMinusHeading, InputSpec{"O2_X-R_X", "cm"},
+                                                      InputSpec{"O2_Y-R_Y", "cm"}};
 constexpr std::array<InputSpec, 4> kDefendObject = {
     InputSpec{"O1_X-R_X", "cm"}, InputSpec{"O1_Y-R_Y", "cm"}, InputSpec{"O2_X-R_X", "cm"},
     InputSpec{"O2_Y-R_Y", "cm"}};
@@ -80,7 +80,9 @@ InputVector compute_inputs(Behavior b, const Situation& s) {
   using units::m_to_cm;
   using units::rad_to_deg;
   InputVector in;
-  const auto ref_minus_heading = [&] { return wrap_deg(rad_to_deg(s.theta_ref_rad - s.robot.theta)); };
+  const auto ref_minus_heading = [&] {
+    return wrap_deg(rad_to_deg(s.theta_ref_rad - s.robot.theta));
+  };
   switch (b) {
     case Behavior::kGetObject:
     case Behavior::kAvoidObject: {

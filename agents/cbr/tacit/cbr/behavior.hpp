@@ -17,8 +17,8 @@ namespace tacit::cbr {
 enum class Behavior { kGetObject, kAvoidObject, kGoSideline, kMoveInParallel, kDefendObject };
 
 inline constexpr std::array<Behavior, 5> kAllBehaviors = {
-    Behavior::kGetObject, Behavior::kAvoidObject, Behavior::kGoSideline,
-    Behavior::kMoveInParallel, Behavior::kDefendObject};
+    Behavior::kGetObject, Behavior::kAvoidObject, Behavior::kGoSideline, Behavior::kMoveInParallel,
+    Behavior::kDefendObject};
 
 // "get_object", "avoid_object", "go_sideline", "move_in_parallel", "defend_object".
 std::string_view behavior_name(Behavior b);

@@ -7,8 +7,8 @@
 namespace tacit::cbr {
 
 bool is_null_output(const Output& o, double null_epsilon) {
-  return o.action == 0 && std::abs(o.forward) < null_epsilon &&
-         std::abs(o.strafe) < null_epsilon && std::abs(o.turn) < null_epsilon;
+  return o.action == 0 && std::abs(o.forward) < null_epsilon && std::abs(o.strafe) < null_epsilon &&
+         std::abs(o.turn) < null_epsilon;
 }
 
 double input_distance(const InputVector& a, const InputVector& b,
@@ -23,12 +23,11 @@ double input_distance(const InputVector& a, const InputVector& b,
 
 double output_distance(const Output& a, const Output& b) {
   if (a.action != b.action) return kActionMismatchDistance;
-  return std::max({std::abs(a.forward - b.forward), std::abs(a.strafe - b.strafe),
-                   std::abs(a.turn - b.turn)});
+  return std::max(
+      {std::abs(a.forward - b.forward), std::abs(a.strafe - b.strafe), std::abs(a.turn - b.turn)});
 }
 
-CaseBase build_case_base(Behavior b, std::span<const Sample> samples,
-                         const BuildOptions& options) {
+CaseBase build_case_base(Behavior b, std::span<const Sample> samples, const BuildOptions& options) {
   CaseBase cb = CaseBase::for_behavior(b);
   cb.thresholds = options.thresholds;
   cb.provenance = options.provenance;
@@ -42,13 +41,17 @@ CaseBase build_case_base(Behavior b, std::span<const Sample> samples,
 
   // Filtering: null outputs would make the robot stop and never move again.
   std::vector<Case> remaining;
+  std::uint64_t last_id = 0;
   for (std::size_t i = 0; i < samples.size(); ++i) {
     if (samples[i].inputs.size != n_inputs) {
       throw std::invalid_argument("build_case_base: sample with the wrong number of inputs");
     }
+    const std::uint64_t id = samples[i].id != 0 ? samples[i].id : i + 1;
+    if (id <= last_id) throw std::invalid_argument("build_case_base: sample ids must increase");
+    last_id = id;
     if (is_null_output(samples[i].output, cb.thresholds.null_epsilon)) continue;
     Case c;
-    c.id = i + 1;
+    c.id = id;
     c.inputs = samples[i].inputs;
     for (std::size_t k = 0; k < n_inputs; ++k) {
       if (cb.inputs[k].angle) c.inputs[k] = wrap_deg(c.inputs[k]);

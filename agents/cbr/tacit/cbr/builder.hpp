@@ -18,6 +18,7 @@
 //    (conflicts included) as C0, and so on to the end. Order matters: the first case of a
 //    group represents it.
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -30,6 +31,7 @@ inline constexpr double kActionMismatchDistance = 2.0;
 struct Sample {
   InputVector inputs;  // paper units, from compute_inputs()
   Output output;
+  std::uint64_t id = 0;  // the case id if it survives; 0: its 1-based position in the samples
 };
 
 bool is_null_output(const Output& o, double null_epsilon);
@@ -46,8 +48,9 @@ struct BuildOptions {
   std::vector<std::string> provenance;  // copied into the header
 };
 
-// Builds a case-base from samples in log order. Case ids are the samples' 1-based
-// positions in `samples`, so a case can be traced back to its log record.
+// Builds a case-base from samples in log order. A case's id is its sample's id (which
+// must then increase strictly along `samples`; std::invalid_argument otherwise) or else its
+// 1-based position in `samples`, so a case can be traced back to its log record.
 CaseBase build_case_base(Behavior b, std::span<const Sample> samples, const BuildOptions& options);
 
 struct InputRange {

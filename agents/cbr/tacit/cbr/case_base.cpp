@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -163,7 +164,8 @@ class Parser {
     const auto it = p.find(field);
     if (it == p.end()) fail(std::string(key) + ": missing " + field + "=");
     const auto v = to_uint(it->second);
-    if (!v) fail(std::string(key) + ": " + field + "=" + std::string(it->second) + " is not a count");
+    if (!v)
+      fail(std::string(key) + ": " + field + "=" + std::string(it->second) + " is not a count");
     return static_cast<std::size_t>(*v);
   }
 
@@ -398,7 +400,11 @@ void format_case_base(std::ostream& out, const CaseBase& cb) {
   if (cb.reviewed_kept + cb.reviewed_dropped > 0) {
     out << "# reviewed: kept=" << cb.reviewed_kept << " dropped=" << cb.reviewed_dropped << '\n';
   }
-  for (const auto& p : cb.provenance) out << "# log: " << p << '\n';
+  for (std::string p : cb.provenance) {
+    std::replace(p.begin(), p.end(), '\n', ' ');  // one header line per log, whatever the path
+    std::replace(p.begin(), p.end(), '\r', ' ');
+    out << "# log: " << p << '\n';
+  }
   out << kOutputsNote << '\n';
   out << column_line(cb) << '\n';
   for (const Case& c : cb.cases) {

@@ -20,10 +20,10 @@
 namespace tacit::cbr {
 
 struct Decision {
-  Output output;           // the retrieved case's output (all zero if none)
+  Output output;              // the retrieved case's output (all zero if none)
   std::uint64_t case_id = 0;  // 0: no case (query not finite)
   double distance = std::numeric_limits<double>::infinity();  // scaled input units
-  InputVector inputs;      // the input instance the case was retrieved for (paper units)
+  InputVector inputs;  // the input instance the case was retrieved for (paper units)
   bool valid() const { return case_id != 0; }
 };
 
@@ -39,7 +39,9 @@ class LearntBehavior {
   // Cases still waiting for review: used like the others, but worth a warning at start-up.
   std::size_t unreviewed_conflicts() const { return cb_.count(ReviewFlag::kConflictUnreviewed); }
 
-  Decision decide(const Situation& s) const noexcept { return decide(compute_inputs(cb_.behavior, s)); }
+  Decision decide(const Situation& s) const noexcept {
+    return decide(compute_inputs(cb_.behavior, s));
+  }
   Decision decide(const InputVector& inputs) const noexcept;
 
  private:

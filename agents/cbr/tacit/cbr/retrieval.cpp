@@ -28,8 +28,7 @@ NearestNeighborIndex::NearestNeighborIndex(std::span<const double> points,
     : NearestNeighborIndex(points, dims, Options{}) {}
 
 NearestNeighborIndex::NearestNeighborIndex(std::span<const double> points,
-                                           std::span<const DimensionSpec> dims,
-                                           Options options) {
+                                           std::span<const DimensionSpec> dims, Options options) {
   if (dims.empty() || dims.size() > kMaxDims) {
     throw std::invalid_argument("NearestNeighborIndex: 1 to 4 dimensions");
   }
@@ -111,8 +110,8 @@ void NearestNeighborIndex::build(std::span<const double> points, const Options& 
         }
       }
       if (widest == 0) {  // small enough, or all points equal
-        nodes_[ni] = {0, 0, kLeaf, 0, static_cast<std::uint32_t>(begin),
-                      static_cast<std::uint32_t>(end)};
+        nodes_[ni] = {
+            0, 0, kLeaf, 0, static_cast<std::uint32_t>(begin), static_cast<std::uint32_t>(end)};
         return ni;
       }
       const std::size_t mid = begin + (end - begin) / 2;
@@ -134,7 +133,8 @@ void NearestNeighborIndex::build(std::span<const double> points, const Options& 
   coords_.resize(n * D);
   index_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    std::copy(items[i].p.begin(), items[i].p.end(), coords_.begin() + static_cast<std::ptrdiff_t>(i * D));
+    std::copy(items[i].p.begin(), items[i].p.end(),
+              coords_.begin() + static_cast<std::ptrdiff_t>(i * D));
     index_[i] = items[i].row;
   }
 }

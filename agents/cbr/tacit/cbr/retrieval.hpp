@@ -26,7 +26,7 @@ struct DimensionSpec {
 
 struct Match {
   static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
-  std::size_t index = kNone;  // row of the point given to the index
+  std::size_t index = kNone;                                  // row of the point given to the index
   double distance = std::numeric_limits<double>::infinity();  // in scaled units
   bool found() const { return index != kNone; }
 };
@@ -58,9 +58,9 @@ class NearestNeighborIndex {
 
  private:
   struct Node {
-    double left_max = 0;   // largest coordinate `dim` in the left child
-    double right_min = 0;  // smallest coordinate `dim` in the right child
-    std::uint32_t dim = 0;  // kLeaf for a leaf
+    double left_max = 0;      // largest coordinate `dim` in the left child
+    double right_min = 0;     // smallest coordinate `dim` in the right child
+    std::uint32_t dim = 0;    // kLeaf for a leaf
     std::uint32_t right = 0;  // right child (the left child is the next node)
     std::uint32_t begin = 0;  // leaf: points [begin, end)
     std::uint32_t end = 0;
@@ -78,7 +78,7 @@ class NearestNeighborIndex {
               std::uint32_t& best) const noexcept;
 
   std::size_t dims_ = 0;
-  double scale_[kMaxDims] = {1, 1, 1, 1};  // coordinates are divided by these
+  double scale_[kMaxDims] = {1, 1, 1, 1};   // coordinates are divided by these
   double period_[kMaxDims] = {0, 0, 0, 0};  // scaled period of angle dims, 0 otherwise
   std::uint32_t angle_dims_[kMaxDims] = {0, 0, 0, 0};
   std::size_t n_angle_dims_ = 0;

@@ -14,10 +14,11 @@ std::uint64_t fnv1a(const std::string& s) {
 
 AgentConfig AgentConfig::load(const std::string& path) {
   const ConfigNode root = ConfigNode::load_file(path);
-  root.expect_only({"controller", "placeholder", "localization", "world_model"});
+  root.expect_only(
+      {"controller", "placeholder", "behavior", "avoid_collision", "localization", "world_model"});
   AgentConfig c;
   c.file = path;
-  c.controller = arbiter::PlaceholderParams::from_config(root);
+  c.controller = arbiter::make_controller(root);
   if (auto n = root.maybe_child("localization")) {
     c.localization = localization::ParticleFilterParams::from_config(*n);
   }
@@ -32,8 +33,7 @@ AgentCore::AgentCore(std::string robot_id, Team team, const FieldModel& field,
     : robot_id_(robot_id),
       config_(config),
       filter_(field, config.localization),
-      world_(std::move(robot_id), team, field, config.world_model),
-      controller_(config.controller) {
+      world_(std::move(robot_id), team, field, config.world_model) {
   filter_.reset_uniform();
   estimate_ = filter_.estimate();
 }
@@ -57,7 +57,7 @@ arbiter::Decision AgentCore::step(const Perception& perception) {
   world_.update_self(perception.stamp_s, estimate_.pose, sigma, perception.holding_ball,
                      perception.objects);
   world_.expire(perception.stamp_s);
-  return controller_.decide(world_);
+  return config_.controller->decide(world_);
 }
 
 }  // namespace tacit::agent

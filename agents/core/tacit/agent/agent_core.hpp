@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "tacit/arbiter/placeholder_controller.hpp"
+#include <memory>
+
+#include "tacit/arbiter/controller.hpp"
 #include "tacit/localization/particle_filter.hpp"
 #include "tacit/world_model/world_model.hpp"
 
@@ -16,7 +18,7 @@ struct AgentConfig {
   std::string file;
   localization::ParticleFilterParams localization;
   world_model::WorldModelParams world_model;
-  arbiter::PlaceholderParams controller;
+  std::shared_ptr<const arbiter::Controller> controller;
   // Throws ConfigError naming file, line and key.
   static AgentConfig load(const std::string& path);
 };
@@ -41,14 +43,13 @@ class AgentCore {
   const world_model::WorldModel& world() const { return world_; }
   const localization::ParticleFilter& filter() const { return filter_; }
   const localization::PoseEstimateWithCovariance& estimate() const { return estimate_; }
-  const char* controller_name() const { return controller_.name(); }
+  const char* controller_name() const { return config_.controller->name(); }
 
  private:
   std::string robot_id_;
   AgentConfig config_;
   localization::ParticleFilter filter_;
   world_model::WorldModel world_;
-  arbiter::PlaceholderController controller_;
   localization::PoseEstimateWithCovariance estimate_;
 };
 

@@ -129,7 +129,7 @@ Scenario Scenario::load(const std::string& path) {
 Scenario Scenario::from_config(const ConfigNode& root) {
   root.expect_only({"name", "clock", "sensing", "control_period_s", "physics_substeps", "episodes",
                     "episode_timeout_s", "seed", "attacking_team", "command_timeout_s", "ball",
-                    "robots"});
+                    "robots", "objective"});
   const FieldModel field = FieldModel::standard();
   Scenario s;
   s.file = root.file();
@@ -164,6 +164,14 @@ Scenario Scenario::from_config(const ConfigNode& root) {
   s.seed = static_cast<std::uint64_t>(seed);
   s.attacking_team = root.has("attacking_team") ? read_team(root, "attacking_team") : Team::kBlue;
   s.command_timeout_s = root.number_or("command_timeout_s", s.command_timeout_s, 0.001, 60.0);
+  const auto objective = root.get_or<std::string>("objective", "score");
+  if (objective == "score") {
+    s.objective = Objective::kScore;
+  } else if (objective == "reach_ball") {
+    s.objective = Objective::kReachBall;
+  } else {
+    root.fail("objective", "must be 'score' or 'reach_ball', got '" + objective + "'");
+  }
 
   const ConfigNode ball = root.child("ball");
   ball.expect_only({"start", "kick_speed_mps", "pass_speed_mps"});

@@ -13,6 +13,9 @@ namespace tacit::sim {
 
 enum class ClockMode { kRealTime, kLockstep };
 enum class SensingMode { kDetections, kCamera };
+// What ends an episode as a success: a goal for the attacking team (the matches), or one
+// of its robots reaching the ball (evaluating get object alone).
+enum class Objective { kScore, kReachBall };
 
 // Axis-aligned box of start poses, sampled uniformly.
 struct StartRegion {
@@ -64,6 +67,8 @@ struct Scenario {
   double ball_pass_speed_mps = 1.0;
   double command_timeout_s = 0.3;     // a robot stops when its commands are older (real time)
   Team attacking_team = Team::kBlue;  // whose goal ends an episode as a success
+  Objective objective = Objective::kScore;
+  double reach_ball_m = 0.22;         // kReachBall: robot centre to ball centre
   std::vector<RobotSpec> robots;
 
   // Loads and validates; relative `config:` paths resolve against deploy/.

@@ -476,6 +476,16 @@ EpisodeOutcome World::tick() {
   }
   ++m.ticks;
   m.time_s = static_cast<double>(m.ticks) * m.scenario.control_period_s;
+  if (m.outcome == EpisodeOutcome::kRunning && m.scenario.objective == Objective::kReachBall) {
+    const Vec2 b = from_b2(m.ball->GetPosition());
+    for (std::size_t i = 0; i < m.robots.size(); ++i) {
+      if (m.scenario.robots[i].team != m.scenario.attacking_team) continue;
+      if (m.holder == static_cast<int>(i) ||
+          (m.pose(i).position() - b).norm() < m.scenario.reach_ball_m) {
+        m.outcome = EpisodeOutcome::kGoalFor;  // the objective, reached
+      }
+    }
+  }
   if (m.outcome == EpisodeOutcome::kRunning && m.time_s >= m.scenario.episode_timeout_s - 1e-9) {
     m.outcome = EpisodeOutcome::kTimeout;
   }

@@ -31,9 +31,8 @@ std::string object_names() {
 Member bound(const training::TrainingLog& log, cbr::Behavior b, const std::string& key) {
   const auto it = log.header.bindings.find(key);
   if (it == log.header.bindings.end()) {
-    throw BuildError(log.path + ": " + std::string(cbr::behavior_name(b)) +
-                     " needs the binding " + key + "=<" + object_names() +
-                     "> in the log header");
+    throw BuildError(log.path + ": " + std::string(cbr::behavior_name(b)) + " needs the binding " +
+                     key + "=<" + object_names() + "> in the log header");
   }
   for (const auto& o : kObjects) {
     if (it->second == o.name) return o.member;
@@ -56,8 +55,8 @@ std::string describe_bindings(const training::TrainingLog& log) {
 
 Bindings resolve_bindings(const training::TrainingLog& log, cbr::Behavior b) {
   if (log.header.behavior != cbr::behavior_name(b)) {
-    throw BuildError(log.path + ": the log is for behavior '" + log.header.behavior +
-                     "', not '" + std::string(cbr::behavior_name(b)) + "'");
+    throw BuildError(log.path + ": the log is for behavior '" + log.header.behavior + "', not '" +
+                     std::string(cbr::behavior_name(b)) + "'");
   }
   Bindings out;
   switch (b) {
@@ -79,7 +78,8 @@ Bindings resolve_bindings(const training::TrainingLog& log, cbr::Behavior b) {
 }
 
 std::vector<cbr::Sample> samples_from_log(const training::TrainingLog& log, cbr::Behavior b,
-                                          LogUse& use) {
+                                          LogUse& use, std::uint64_t first_record_id,
+                                          const LogFilter& filter) {
   const Bindings bind = resolve_bindings(log, b);
   const auto specs = cbr::input_specs(b);
   use.path = log.path;
@@ -88,11 +88,17 @@ std::vector<cbr::Sample> samples_from_log(const training::TrainingLog& log, cbr:
   use.torn_lines = log.torn_lines;
   std::vector<cbr::Sample> samples;
   samples.reserve(log.records.size());
-  for (const TrainingRecord& r : log.records) {
-    const bool objects_valid = (!bind.object1 || (r.*bind.object1).valid) &&
-                               (!bind.object2 || (r.*bind.object2).valid);
+  for (std::size_t i = 0; i < log.records.size(); ++i) {
+    const TrainingRecord& r = log.records[i];
+    const bool objects_valid =
+        (!bind.object1 || (r.*bind.object1).valid) && (!bind.object2 || (r.*bind.object2).valid);
     if (!objects_valid || !std::isfinite(r.robot.x) || !std::isfinite(r.robot.y) ||
         !std::isfinite(r.robot.theta)) {
+      ++use.skipped;
+      continue;
+    }
+    if (!(r.position_sigma_m <= filter.max_position_sigma_m)) {
+      ++use.unlocalised;
       ++use.skipped;
       continue;
     }
@@ -102,20 +108,21 @@ std::vector<cbr::Sample> samples_from_log(const training::TrainingLog& log, cbr:
     if (bind.object2) s.object2 = {(r.*bind.object2).x_m, (r.*bind.object2).y_m};
     s.theta_ref_rad = r.sideline_ref_rad;
     cbr::Sample sample;
+    sample.id = first_record_id + i;
     sample.inputs = cbr::compute_inputs(b, s);
     for (std::size_t k = 0; k < sample.inputs.size; ++k) {
       sample.inputs[k] = round_to(sample.inputs[k], 100);
       if (specs[k].angle) sample.inputs[k] = cbr::wrap_deg(sample.inputs[k]);
     }
-    sample.output = {round_to(r.forward, 1000), round_to(r.strafe, 1000),
-                     round_to(r.turn, 1000), r.action};
+    sample.output = {round_to(r.forward, 1000), round_to(r.strafe, 1000), round_to(r.turn, 1000),
+                     r.action};
     samples.push_back(sample);
   }
   use.used = samples.size();
   use.provenance = log.path + " (robot " + log.header.robot + ", bindings " +
-                   describe_bindings(log) + ", source: " +
-                   (log.header.source.empty() ? "unknown" : log.header.source) + ", " +
-                   std::to_string(use.records) + " records, " + std::to_string(use.used) +
+                   describe_bindings(log) +
+                   ", source: " + (log.header.source.empty() ? "unknown" : log.header.source) +
+                   ", " + std::to_string(use.records) + " records, " + std::to_string(use.used) +
                    " used, " + std::to_string(use.skipped) + " skipped without their objects, " +
                    std::to_string(use.bad_lines) + " malformed lines, " +
                    std::to_string(use.torn_lines) + " torn)";
@@ -123,7 +130,7 @@ std::vector<cbr::Sample> samples_from_log(const training::TrainingLog& log, cbr:
 }
 
 BuildReport build_from_logs(std::span<const std::string> paths, cbr::Behavior b,
-                            const cbr::BuildOptions& options) {
+                            const cbr::BuildOptions& options, const LogFilter& filter) {
   std::vector<training::TrainingLog> logs;
   for (const std::string& p : paths) {
     logs.push_back(training::read_training_log(p));
@@ -131,9 +138,11 @@ BuildReport build_from_logs(std::span<const std::string> paths, cbr::Behavior b,
   }
   BuildReport report;
   std::vector<cbr::Sample> samples;
+  std::uint64_t next_record_id = 1;
   for (const auto& log : logs) {
     LogUse use;
-    const auto s = samples_from_log(log, b, use);
+    const auto s = samples_from_log(log, b, use, next_record_id, filter);
+    next_record_id += log.records.size();
     samples.insert(samples.end(), s.begin(), s.end());
     report.skipped += use.skipped;
     report.logs.push_back(std::move(use));

@@ -8,12 +8,15 @@
 //   move_in_parallel:         object   -> O2 (theta_ref from the record's sideline_ref_rad)
 //   defend_object:            object1  -> O1 (to defend), object2 -> O2 (the attacker)
 //   go_sideline:              none     (theta_ref = sideline_ref_rad, R_Y from the pose)
-// A record whose bound object is not valid in the robot's world model is skipped.
+// A record whose bound object is not valid in the robot's world model is skipped, and so is
+// one whose own pose the robot did not yet know (position sigma above max_position_sigma_m:
+// the first moments of a run, before the particle filter has converged).
 //
 // Inputs are rounded to 0.01 cm / deg and axes to 0.001 so the case-base reads well; that
 // is far below the clustering thresholds (5 cm / deg, 0.25).
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -40,19 +43,28 @@ struct Bindings {
 // Checks the log is for `b` and resolves its bindings. Throws BuildError.
 Bindings resolve_bindings(const training::TrainingLog& log, cbr::Behavior b);
 
+struct LogFilter {
+  double max_position_sigma_m = 0.10;  // records with a vaguer own pose are skipped
+};
+
 struct LogUse {
   std::string path;
-  std::size_t records = 0;  // well-formed records read
-  std::size_t used = 0;     // records that became samples
-  std::size_t skipped = 0;  // bound object not valid (or pose not finite)
+  std::size_t records = 0;      // well-formed records read
+  std::size_t used = 0;         // records that became samples
+  std::size_t skipped = 0;      // bound object not valid (or pose not finite)
+  std::size_t unlocalised = 0;  // own pose too uncertain (LogFilter)
   std::size_t bad_lines = 0;
   int torn_lines = 0;
   std::string provenance;  // the case-base header's line for this log
 };
 
-// The samples of one log, in log order. Throws BuildError (see resolve_bindings).
+// The samples of one log, in log order. Each sample's id is first_record_id plus the
+// record's index in the log, so with several logs a case id counts records across them in
+// the order given (skipped records included): id 57 is the 57th record.
+// Throws BuildError (see resolve_bindings).
 std::vector<cbr::Sample> samples_from_log(const training::TrainingLog& log, cbr::Behavior b,
-                                          LogUse& use);
+                                          LogUse& use, std::uint64_t first_record_id = 1,
+                                          const LogFilter& filter = {});
 
 struct BuildReport {
   cbr::CaseBase case_base;
@@ -64,6 +76,6 @@ struct BuildReport {
 // then filters and clusters their samples in the order given. Throws BuildError if no
 // case is left.
 BuildReport build_from_logs(std::span<const std::string> paths, cbr::Behavior b,
-                            const cbr::BuildOptions& options);
+                            const cbr::BuildOptions& options, const LogFilter& filter = {});
 
 }  // namespace tacit::casebase

@@ -1,0 +1,54 @@
+#include "tacit/arbiter/avoid_collision.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tacit::arbiter {
+
+AvoidCollisionParams AvoidCollisionParams::from_config(const ConfigNode& node) {
+  node.expect_only({"enabled", "trigger_distance_m", "cone_rad", "pass_aligned_rad", "turn_gain"});
+  AvoidCollisionParams p;
+  p.enabled = node.get_or<bool>("enabled", p.enabled);
+  p.trigger_distance_m = node.number_or("trigger_distance_m", p.trigger_distance_m, 0.0, 2.0);
+  p.cone_rad = node.number_or("cone_rad", p.cone_rad, 0.0, kPi);
+  p.pass_aligned_rad = node.number_or("pass_aligned_rad", p.pass_aligned_rad, 0.0, kPi);
+  p.turn_gain = node.number_or("turn_gain", p.turn_gain, 0.0, 20.0);
+  return p;
+}
+
+std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
+                                        const Decision& proposed,
+                                        const AvoidCollisionParams& params) {
+  if (!params.enabled) return std::nullopt;
+  const double speed = std::hypot(proposed.forward, proposed.strafe);
+  if (speed < 0.05) return std::nullopt;  // not moving: nothing to run into
+  const Pose2& me = world.self_pose();
+  const double heading = std::atan2(proposed.strafe, proposed.forward);  // robot frame
+  bool imminent = false;
+  auto check = [&](Vec2 other) {
+    const Polar p = polar_from(me, other);
+    if (p.range < params.trigger_distance_m &&
+        std::abs(wrap_angle(p.bearing - heading)) < params.cone_rad) {
+      imminent = true;
+    }
+  };
+  for (const auto& t : world.teammates()) check(t.pose.position());
+  for (const auto& o : world.opponents()) check(o.position);
+  if (!imminent) return std::nullopt;
+
+  Decision d;
+  d.turn = proposed.turn;  // stop walking; turning on the spot is safe
+  if (world.holding_ball()) {
+    if (const auto* mate = world.nearest_teammate()) {
+      const Polar to_mate = polar_from(me, mate->pose.position());
+      d.turn = std::clamp(params.turn_gain * to_mate.bearing, -1.0, 1.0);
+      if (std::abs(to_mate.bearing) < params.pass_aligned_rad) d.action = Action::kPass;
+      d.explain({"avoid_collision", "nearest_teammate", 1.0, -1, to_mate.range});
+      return d;
+    }
+  }
+  d.explain({"avoid_collision", "nearest_robot", 1.0, -1, 0.0});
+  return d;
+}
+
+}  // namespace tacit::arbiter

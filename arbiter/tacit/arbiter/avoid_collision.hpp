@@ -1,0 +1,28 @@
+#pragma once
+// Avoid collision, the analytical emergency behaviour (sec. III-A, IV): when a robot is
+// about to be hit in the direction of motion, stop; holding the ball, turn to the nearest
+// teammate and pass to it. It takes control from everything else while triggered.
+
+#include <optional>
+
+#include "tacit/arbiter/decision.hpp"
+#include "tacit/config.hpp"
+#include "tacit/world_model/world_model.hpp"
+
+namespace tacit::arbiter {
+
+struct AvoidCollisionParams {
+  bool enabled = true;
+  double trigger_distance_m = 0.32;  // centre to centre: ERS-7 bodies almost touching
+  double cone_rad = 0.8;             // half-angle around the direction of motion
+  double pass_aligned_rad = 0.15;    // pass once the teammate is this well ahead
+  double turn_gain = 1.5;
+  static AvoidCollisionParams from_config(const ConfigNode& node);
+};
+
+// The override for `proposed`, or nothing when no collision is imminent.
+std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
+                                        const Decision& proposed,
+                                        const AvoidCollisionParams& params);
+
+}  // namespace tacit::arbiter
