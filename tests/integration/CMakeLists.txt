@@ -1,3 +1,6 @@
 # Integration tests start real processes talking DDS on this machine (localhost profile).
 tacit_add_test(test_launch SOURCES test_launch.cpp LIBS tacit_dds TIMEOUT 300 LABELS integration)
 add_dependencies(test_launch tacit-sim tacit-agent)
+tacit_add_test(test_training SOURCES test_training.cpp LIBS tacit_training_log TIMEOUT 300
+               LABELS integration)
+add_dependencies(test_training tacit-sim tacit-agent tacit-teleop)
