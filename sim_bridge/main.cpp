@@ -82,6 +82,7 @@ class SimBridge {
     for (std::uint32_t e = 0;
          e < static_cast<std::uint32_t>(episodes) && !contract::shutdown_requested() && !stop_;
          ++e) {
+      if (controlled_ && !wait_for_reset(e)) break;
       EpisodeResult r;
       r.episode = e;
       r.seed = reset_seed_ ? *reset_seed_ : episode_seed(seed, e);
@@ -111,6 +112,9 @@ class SimBridge {
   }
 
   bool stopped_on_request() const { return stop_; }
+  // Controlled mode: every episode starts on a reset request from sim/control (an
+  // evaluation chooses the seeds); the sim waits for it between episodes.
+  void set_controlled(bool controlled) { controlled_ = controlled; }
   double realtime_factor() const { return wall_s_ > 0 ? sim_s_ / wall_s_ : 0; }
   double sim_seconds() const { return sim_s_; }
   double wall_seconds() const { return wall_s_; }
@@ -151,6 +155,19 @@ class SimBridge {
       if (contract::shutdown_requested() || stop_) return;
     }
     spdlog::debug("warm-up done after {} ticks", tick_);
+  }
+
+  // Returns false when the run must end instead (shutdown).
+  bool wait_for_reset(std::uint32_t episode) {
+    EpisodeResult waiting;
+    waiting.episode = episode;
+    publish_game(waiting, msg::PHASE_WAITING, "waiting for reset");
+    while (!reset_seed_ && !stop_ && !contract::shutdown_requested()) {
+      waiter_.wait(std::chrono::microseconds(50000));
+      take_commands(std::nullopt);  // late answers: drop them
+      handle_control();
+    }
+    return reset_seed_.has_value() && !stop_;
   }
 
   sim::EpisodeOutcome run_lockstep(const EpisodeResult& r, int max_ticks = -1) {
@@ -346,6 +363,7 @@ class SimBridge {
     g.score_blue(blue_attacks ? score_for_ : score_against_);
     g.score_yellow(blue_attacks ? score_against_ : score_for_);
     g.episode_time(world_.episode_time_s());
+    g.collisions(static_cast<std::uint32_t>(world_.collisions()));
     g.last_event(event);
     for (const auto& robot : scenario_.robots) {
       msg::Player player;
@@ -387,6 +405,7 @@ class SimBridge {
   std::uint64_t tick_ = 0;
   std::uint32_t score_for_ = 0, score_against_ = 0;
   bool stop_ = false;
+  bool controlled_ = false;
   std::optional<std::uint64_t> reset_seed_;
   double wall_s_ = 0, sim_s_ = 0;
 };
@@ -432,6 +451,9 @@ int main(int argc, char** argv) {
   app.add_option("--clock", clock, "override the clock: lockstep or realtime")
       ->check(CLI::IsMember({"lockstep", "realtime"}));
   app.add_option("--report", report, "write a JSON summary of the run here");
+  bool controlled = false;
+  app.add_flag("--controlled", controlled,
+               "start every episode on a reset request on sim/control (deploy/tacit eval)");
   app.add_flag("--print-robots", print_robots,
                "print 'id team config' for each robot and exit (used by deploy/tacit launch)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error");
@@ -455,6 +477,7 @@ int main(int argc, char** argv) {
     const std::uint64_t s = seed >= 0 ? static_cast<std::uint64_t>(seed) : scenario.seed;
     tacit::contract::Participant participant({.name = "tacit_sim"});
     SimBridge bridge(scenario, participant);
+    bridge.set_controlled(controlled);
     spdlog::info("scenario {} ({} robots, {} clock), {} episode(s), seed {}, domain {}",
                  scenario.name, scenario.robots.size(),
                  scenario.clock == tacit::sim::ClockMode::kLockstep ? "lockstep" : "real-time", n,

@@ -138,20 +138,21 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
     </data_reader>
 
-    <!-- Game state: reliable and transient-local, so a late joiner gets the last state. -->
+    <!-- Game state: reliable and transient-local, so a late joiner gets the recent states;
+         a history of 16 so no transition (goal, then waiting) is overwritten unseen. -->
     <data_writer profile_name="state_writer">
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
     </data_writer>
     <data_reader profile_name="state_reader">
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
     </data_reader>
 
     <!-- Control requests and training samples: reliable, nothing lost. -->

@@ -187,6 +187,26 @@ TEST(LearntBehaviors, GetObjectReachesTheBallFromSeededStarts) {
   EXPECT_GE(goals, 48) << "reached the ball in " << goals << " of " << episodes << " starts";
 }
 
+// deploy/tacit eval: episodes reset over sim/control, reports agree, the last line is the
+// machine-readable summary.
+TEST(Eval, ReportsSeededEpisodesWithoutRestartingProcesses) {
+  LaunchRun run;
+  const std::string out = run.dir + "/eval";
+  ChildProcess eval({deploy_dir() + "/tacit", "eval", deploy_dir() + "/scenarios/smoke3.yaml",
+                     "--episodes", "3", "--seed", "5", "--out", out},
+                    run.env(), run.dir + "/eval.log");
+  const auto code = eval.wait_for(180s);
+  ASSERT_TRUE(code) << read_file(run.dir + "/eval.log");
+  ASSERT_EQ(*code, 0) << read_file(run.dir + "/eval.log") << read_file(out + "/launch.log");
+  const std::string log = read_file(run.dir + "/eval.log");
+  const std::string last = log.substr(log.rfind("success_rate="));
+  EXPECT_NE(last.find("episodes=3"), std::string::npos) << last;
+  const std::string csv = read_file(out + "/episodes.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << csv;  // header + 3 episodes
+  EXPECT_NE(read_file(out + "/report.json").find("\"episodes\": 3"), std::string::npos);
+  EXPECT_TRUE(processes_with_env(run.domain_entry()).empty()) << "a process outlived the eval";
+}
+
 TEST(Agent, BadConfigAndFlagsExitTwo) {
   LaunchRun run;
   const std::string bin = build_dir() + "/bin/tacit-agent";

@@ -1,0 +1,213 @@
+// tacit-eval: runs a configuration over many seeded episodes, as a DDS participant beside
+// the sim bridge and the agents (no process restarts: each episode starts with a reset on
+// sim/control), and reports success rate, its 95 % interval, time to goal, passes and
+// collisions.
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+
+#include "tacit/contract/dds.hpp"
+#include "tacit/eval/report.hpp"
+#include "tacit/sim/scenario.hpp"
+
+namespace {
+
+using namespace tacit;
+namespace msg = tacit::msg;
+namespace topics = tacit::contract::topics;
+using Clock = std::chrono::steady_clock;
+
+std::uint64_t episode_seed(std::uint64_t run_seed, std::uint32_t k) {
+  std::uint64_t z = run_seed * 0x9E3779B97F4A7C15ull + k + 1;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+// Completed passes: the ball leaves one attacker and the next holder is a teammate.
+class PassCounter {
+ public:
+  explicit PassCounter(Team attackers) : attackers_(attackers) {}
+  void reset() { last_holder_.clear(), passes_ = 0; }
+  void on_truth(const msg::SimTruth& t) {
+    for (const auto& r : t.robots()) {
+      if (!r.holding_ball()) continue;
+      const std::string id = r.robot_id().to_string();
+      if (!last_holder_.empty() && id != last_holder_ && last_team_ == attackers_ &&
+          static_cast<Team>(r.team()) == attackers_) {
+        ++passes_;
+      }
+      last_holder_ = id;
+      last_team_ = static_cast<Team>(r.team());
+    }
+  }
+  int passes() const { return passes_; }
+
+ private:
+  Team attackers_;
+  std::string last_holder_;
+  Team last_team_ = Team::kBlue;
+  int passes_ = 0;
+};
+
+class Progress {
+ public:
+  explicit Progress(int total) : total_(total), tty_(isatty(STDERR_FILENO)), start_(Clock::now()) {}
+  void update(int done, int successes) {
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+    const double eta = done > 0 ? elapsed / done * (total_ - done) : 0;
+    if (tty_) {
+      const int width = 30, filled = total_ ? width * done / total_ : width;
+      std::fprintf(stderr, "\r[%s%s] %d/%d  goals %d  ETA %.0fs ", std::string(filled, '#').c_str(),
+                   std::string(width - filled, '.').c_str(), done, total_, successes, eta);
+      if (done == total_) std::fprintf(stderr, "\n");
+    } else if (done == total_ || done * 10 / total_ != last_decile_) {
+      last_decile_ = done * 10 / total_;
+      std::fprintf(stderr, "progress %d/%d episodes, %d goals, ETA %.0f s\n", done, total_,
+                   successes, eta);
+    }
+  }
+
+ private:
+  int total_;
+  bool tty_;
+  Clock::time_point start_;
+  int last_decile_ = -1;
+};
+
+int run(const std::string& scenario_path, int episodes, std::uint64_t seed, const std::string& out,
+        double episode_wall_timeout_s) {
+  const sim::Scenario scenario = sim::Scenario::load(scenario_path);
+  contract::Participant participant({.name = "tacit_eval"});
+  auto control = participant.writer(topics::kSimControl);
+  auto game = participant.reader(topics::kGameState);
+  auto truth = participant.reader(topics::kSimTruth);
+  contract::DataWaiter waiter;
+  waiter.attach(*game);
+  waiter.attach(*truth);
+
+  // The sim says it is ready (warm-up done) with a 'waiting' game state.
+  const auto ready_deadline = Clock::now() + std::chrono::seconds(60);
+  bool ready = false;
+  while (!ready && Clock::now() < ready_deadline && !contract::shutdown_requested()) {
+    waiter.wait(std::chrono::milliseconds(100));
+    game->take([&](const msg::GameState& g) { ready |= g.phase() == msg::PHASE_WAITING; });
+    truth->take([](const msg::SimTruth&) {});
+  }
+  if (!ready) {
+    fmt::print(stderr,
+               "tacit-eval: the sim bridge never became ready (is it running with "
+               "--controlled on this domain?)\n");
+    return 1;
+  }
+
+  std::vector<eval::EpisodeRow> rows;
+  PassCounter passes(scenario.attacking_team);
+  Progress progress(episodes);
+  const auto started = Clock::now();
+  double sim_seconds = 0;
+  std::uint32_t request = 0;
+  int successes = 0;
+  for (int k = 0; k < episodes && !contract::shutdown_requested(); ++k) {
+    eval::EpisodeRow row;
+    row.episode = static_cast<std::uint32_t>(k);
+    row.seed = episode_seed(seed, row.episode);
+    msg::SimControl reset;
+    reset.request_id(++request);
+    reset.command(msg::SIM_RESET);
+    reset.seed(row.seed);
+    control.write(reset);
+    passes.reset();
+    bool running = false, ended = false;
+    auto asked = Clock::now();
+    const auto episode_started = Clock::now();
+    while (!ended && !contract::shutdown_requested()) {
+      waiter.wait(std::chrono::milliseconds(50));
+      truth->take([&](const msg::SimTruth& t) {
+        if (running && t.episode() == row.episode) passes.on_truth(t);
+      });
+      game->take([&](const msg::GameState& g) {
+        if (g.episode() != row.episode || g.seed() != row.seed) return;
+        if (g.phase() == msg::PHASE_RUNNING) running = true;
+        if (running && (g.phase() == msg::PHASE_GOAL || g.phase() == msg::PHASE_TIMEOUT)) {
+          row.outcome = g.last_event().to_string();
+          row.time_s = g.episode_time();
+          row.collisions = static_cast<int>(g.collisions());
+          ended = true;
+        }
+      });
+      if (!running && Clock::now() - asked > std::chrono::seconds(2)) {
+        control.write(reset);  // not heard: ask again
+        asked = Clock::now();
+      }
+      if (std::chrono::duration<double>(Clock::now() - episode_started).count() >
+          episode_wall_timeout_s) {
+        spdlog::error("episode {} did not end within {} s of wall time", k, episode_wall_timeout_s);
+        row.outcome = "aborted";
+        ended = true;
+      }
+    }
+    if (!ended) break;
+    row.passes = passes.passes();
+    sim_seconds += row.time_s;
+    successes += row.success();
+    rows.push_back(row);
+    progress.update(k + 1, successes);
+    if (row.outcome == "aborted") break;
+  }
+  msg::SimControl stop;
+  stop.request_id(++request);
+  stop.command(msg::SIM_SHUTDOWN);
+  control.write(stop);
+
+  const eval::Summary summary = eval::summarise(rows);
+  eval::RunInfo info{scenario.name, seed, sim_seconds,
+                     std::chrono::duration<double>(Clock::now() - started).count()};
+  eval::write_reports(out, info, rows, summary);
+  fmt::print(
+      "scenario={} successes={} timeouts={} own_goals={} time_to_goal_mean_s={:.1f} "
+      "passes_per_episode={:.2f} collisions_per_episode={:.2f} realtime_factor={:.0f} "
+      "report={}/report.json\n",
+      scenario.name, summary.successes, summary.timeouts, summary.own_goals,
+      summary.time_to_goal_mean_s, summary.passes_per_episode, summary.collisions_per_episode,
+      info.wall_seconds > 0 ? info.sim_seconds / info.wall_seconds : 0.0, out);
+  fmt::print("{}\n", eval::summary_line(summary));
+  std::fflush(stdout);
+  const bool complete = static_cast<int>(rows.size()) == episodes &&
+                        (rows.empty() || rows.back().outcome != "aborted");
+  return complete ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  tacit::contract::install_shutdown_handler();
+  CLI::App app{"tacit-eval: success rate of a configuration over seeded episodes"};
+  std::string scenario, out = "eval", log_level = "warn";
+  int episodes = 100;
+  long long seed = 1;
+  double timeout_s = 120;
+  app.add_option("--scenario", scenario, "the scenario the sim bridge runs")->required();
+  app.add_option("--episodes", episodes, "how many episodes")->check(CLI::Range(1, 1000000));
+  app.add_option("--seed", seed, "run seed (episode k gets a seed derived from it)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--out", out, "directory for report.json and episodes.csv");
+  app.add_option("--episode-wall-timeout-s", timeout_s, "give up on an episode after this");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error");
+  CLI11_PARSE(app, argc, argv);
+  spdlog::set_level(spdlog::level::from_str(log_level));
+  spdlog::set_pattern("[%H:%M:%S.%e] [eval] [%l] %v");
+  try {
+    return run(scenario, episodes, static_cast<std::uint64_t>(seed), out, timeout_s);
+  } catch (const tacit::ConfigError& e) {
+    fmt::print(stderr, "tacit-eval: {}\n", e.what());
+    return tacit::kExitBadInput;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "tacit-eval: {}\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,1 @@
+tacit_add_test(test_eval_report SOURCES test_report.cpp LIBS tacit_eval_report)
