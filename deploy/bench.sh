@@ -38,6 +38,18 @@ for key, name, unit in (("pose_error_cm_mean", "system.pose_error_cm_mean", "cm"
                       "source": "test2 lockstep, %d pose samples" % r["pose_samples"]}))
 PY
 
+# The whole evaluation (deploy/tacit eval): sim + agents + the eval participant.
+echo "== eval: test2, 30 episodes"
+"$ROOT/deploy/tacit" eval "$ROOT/deploy/scenarios/test2.yaml" --episodes 30 --seed 1 \
+  --out "$RAW/eval_test2" | tail -1
+python3 - "$RAW/eval_test2/report.json" >>"$FIGURES.tmp" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+print(json.dumps({"name": "eval.realtime_factor", "value": r["realtime_factor"], "unit": "x",
+                  "source": "deploy/tacit eval test2, %d episodes, %.0f s simulated in %.1f s"
+                  % (r["episodes"], r["sim_seconds"], r["wall_seconds"])}))
+PY
+
 # The shipped case-bases (deploy/tacit train): counts at each stage, from their headers.
 python3 - "$ROOT/deploy/casebases" >>"$FIGURES.tmp" <<'PY'
 import json, os, re, sys

@@ -40,6 +40,8 @@ const char* outcome_name(sim::EpisodeOutcome o) {
       return "own_goal";
     case sim::EpisodeOutcome::kTimeout:
       return "timeout";
+    case sim::EpisodeOutcome::kFailed:
+      return "failed";
   }
   return "?";
 }
@@ -97,7 +99,10 @@ class SimBridge {
       if (r.outcome == sim::EpisodeOutcome::kGoalFor) ++score_for_;
       if (r.outcome == sim::EpisodeOutcome::kGoalAgainst) ++score_against_;
       publish_game(
-          r, r.outcome == sim::EpisodeOutcome::kTimeout ? msg::PHASE_TIMEOUT : msg::PHASE_GOAL,
+          r,
+          r.outcome == sim::EpisodeOutcome::kTimeout || r.outcome == sim::EpisodeOutcome::kFailed
+              ? msg::PHASE_TIMEOUT
+              : msg::PHASE_GOAL,
           outcome_name(r.outcome));
       spdlog::info("episode {} seed {}: {} after {:.1f} s, {} collisions", e, r.seed,
                    r.reset ? "reset" : outcome_name(r.outcome), r.time_s, r.collisions);

@@ -49,16 +49,16 @@ ball:
 robots:
   - id: r1
     team: blue
-    config: agents/placeholder_attacker.yaml
+    config: agents/test2_attacker.yaml
     start: {x: [-0.9, -0.5], y: [0.2, 0.6], theta_deg: [-30, 30]}
     noise: {velocity_fraction: 0.05, odometry_fraction: 0.05, range_fraction: 0.05, bearing_deg: 2, detection_probability: 0.9, speed_scale: 1.0, turn_bias_deg_per_m: 0}
   - id: r2
     team: blue
-    config: agents/placeholder_attacker.yaml
+    config: agents/test2_attacker.yaml
     start: {x: [-0.9, -0.5], y: [-0.6, -0.2], theta_deg: [-30, 30]}
     noise: {velocity_fraction: 0.05, odometry_fraction: 0.05, range_fraction: 0.05, bearing_deg: 2, detection_probability: 0.9, speed_scale: 1.0, turn_bias_deg_per_m: 0}
   - id: r3
     team: yellow
-    config: agents/placeholder_defender.yaml
+    config: agents/test2_defender.yaml
     start: {x: [0.6, 0.8], y: [-0.2, 0.2], theta_deg: [150, 210]}
     noise: {velocity_fraction: 0.05, odometry_fraction: 0.05, range_fraction: 0.05, bearing_deg: 2, detection_probability: 0.9, speed_scale: 1.0, turn_bias_deg_per_m: 0}

@@ -84,7 +84,7 @@ TEST(Scenario, GoodTextLoads) {
   const RobotSpec& r1 = s.robots[0];
   EXPECT_EQ(r1.id, "r1");
   EXPECT_EQ(r1.team, Team::kBlue);
-  EXPECT_EQ(r1.config, shipped_path("agents/placeholder_attacker.yaml"));
+  EXPECT_EQ(r1.config, shipped_path("agents/test2_attacker.yaml"));
   EXPECT_TRUE(std::filesystem::path(r1.config).is_absolute()) << r1.config;
   EXPECT_DOUBLE_EQ(r1.start.theta_min_rad, units::deg_to_rad(-30));
   EXPECT_DOUBLE_EQ(r1.noise.bearing_rad, units::deg_to_rad(2));
@@ -127,8 +127,8 @@ TEST(Scenario, ShippedTest2Loads) {
   EXPECT_EQ(s.robots[1].team, Team::kBlue);
   EXPECT_EQ(s.robots[2].team, Team::kYellow);
   EXPECT_EQ(s.attacking_team, Team::kBlue);
-  EXPECT_EQ(s.robots[0].config, shipped_path("agents/placeholder_attacker.yaml"));
-  EXPECT_EQ(s.robots[2].config, shipped_path("agents/placeholder_defender.yaml"));
+  EXPECT_EQ(s.robots[0].config, shipped_path("agents/test2_attacker.yaml"));
+  EXPECT_EQ(s.robots[2].config, shipped_path("agents/test2_defender.yaml"));
   for (int i = 0; i < 2; ++i) EXPECT_LT(s.robots[i].start.x_max_m, 0.0);  // blue half
   EXPECT_GT(s.robots[2].start.x_min_m, 0.5);                              // near yellow goal
 }

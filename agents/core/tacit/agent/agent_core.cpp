@@ -14,8 +14,8 @@ std::uint64_t fnv1a(const std::string& s) {
 
 AgentConfig AgentConfig::load(const std::string& path) {
   const ConfigNode root = ConfigNode::load_file(path);
-  root.expect_only(
-      {"controller", "placeholder", "behavior", "avoid_collision", "localization", "world_model"});
+  root.expect_only({"controller", "placeholder", "behavior", "behaviors", "layers",
+                    "avoid_collision", "localization", "world_model"});
   AgentConfig c;
   c.file = path;
   c.controller = arbiter::make_controller(root);
@@ -45,15 +45,17 @@ void AgentCore::start_episode(std::uint64_t episode_seed) {
   filter_ = localization::ParticleFilter(world_.field(), p);
   filter_.reset_uniform();
   estimate_ = filter_.estimate();
-  world_ = world_model::WorldModel(world_.self_id(), world_.team(), world_.field(),
-                                   config_.world_model);
+  world_ =
+      world_model::WorldModel(world_.self_id(), world_.team(), world_.field(), config_.world_model);
+  config_.controller->reset();
 }
 
 arbiter::Decision AgentCore::step(const Perception& perception) {
   filter_.predict(perception.odometry);
   filter_.correct(perception.landmarks);
   estimate_ = filter_.estimate();
-  const double sigma = std::sqrt(std::max(0.0, estimate_.covariance(0, 0) + estimate_.covariance(1, 1)));
+  const double sigma =
+      std::sqrt(std::max(0.0, estimate_.covariance(0, 0) + estimate_.covariance(1, 1)));
   world_.update_self(perception.stamp_s, estimate_.pose, sigma, perception.holding_ball,
                      perception.objects);
   world_.expire(perception.stamp_s);

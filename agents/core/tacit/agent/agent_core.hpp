@@ -3,10 +3,9 @@
 // robot sensed and what teammates said, and gets back a command and a pose estimate.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
-
-#include <memory>
 
 #include "tacit/arbiter/controller.hpp"
 #include "tacit/localization/particle_filter.hpp"
@@ -18,7 +17,8 @@ struct AgentConfig {
   std::string file;
   localization::ParticleFilterParams localization;
   world_model::WorldModelParams world_model;
-  std::shared_ptr<const arbiter::Controller> controller;
+  // One robot per process: the controller (with its sequence state) is this robot's.
+  std::shared_ptr<arbiter::Controller> controller;
   // Throws ConfigError naming file, line and key.
   static AgentConfig load(const std::string& path);
 };

@@ -169,8 +169,13 @@ Scenario Scenario::from_config(const ConfigNode& root) {
     s.objective = Objective::kScore;
   } else if (objective == "reach_ball") {
     s.objective = Objective::kReachBall;
+  } else if (objective == "pass_obstacle") {
+    s.objective = Objective::kPassObstacle;
+  } else if (objective == "reach_sideline") {
+    s.objective = Objective::kReachSideline;
   } else {
-    root.fail("objective", "must be 'score' or 'reach_ball', got '" + objective + "'");
+    root.fail("objective", "must be score, reach_ball, pass_obstacle or reach_sideline, got '" +
+                               objective + "'");
   }
 
   const ConfigNode ball = root.child("ball");

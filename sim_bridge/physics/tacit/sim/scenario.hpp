@@ -13,9 +13,11 @@ namespace tacit::sim {
 
 enum class ClockMode { kRealTime, kLockstep };
 enum class SensingMode { kDetections, kCamera };
-// What ends an episode as a success: a goal for the attacking team (the matches), or one
-// of its robots reaching the ball (evaluating get object alone).
-enum class Objective { kScore, kReachBall };
+// What ends an episode as a success: a goal for the attacking team (the matches), or, to
+// evaluate one behaviour alone, one of the attacking team's robots reaching the ball, getting
+// past the robot in its way without touching it (a contact fails the episode), or reaching
+// the sideline corridor near the enemy goal.
+enum class Objective { kScore, kReachBall, kPassObstacle, kReachSideline };
 
 // Axis-aligned box of start poses, sampled uniformly.
 struct StartRegion {
@@ -30,23 +32,23 @@ struct RobotNoise {
   double odometry_fraction = 0.05;     // reported odometry vs. what happened, per unit moved
   double range_fraction = 0.05;        // landmark/object range noise, fraction of range
   double bearing_rad = 0.035;          // landmark/object bearing noise (about 2 deg)
-  double detection_probability = 0.9; // chance an object in the field of view is reported
+  double detection_probability = 0.9;  // chance an object in the field of view is reported
   double speed_scale = 1.0;            // systematic bias: executed speed / commanded
   double turn_bias_rad_per_m = 0.0;    // systematic bias: a "limping" robot veers
 };
 
 struct RobotSpec {
-  std::string id;                 // "r1"
+  std::string id;  // "r1"
   Team team = Team::kBlue;
-  std::string config;             // agent config path, resolved to an absolute path
+  std::string config;  // agent config path, resolved to an absolute path
   StartRegion start;
   RobotNoise noise;
-  double length_m = 0.30;         // ERS-7 body, nose to tail
+  double length_m = 0.30;  // ERS-7 body, nose to tail
   double width_m = 0.18;
   double max_forward_mps = 0.25;  // at command 1.0
   double max_strafe_mps = 0.15;
   double max_turn_radps = 1.6;
-  double fov_rad = 0.993;         // 56.9 deg horizontal
+  double fov_rad = 0.993;               // 56.9 deg horizontal
   double head_pan_amplitude_rad = 1.2;  // the head scans +-69 deg...
   double head_pan_period_s = 2.0;       // ...with this period
   double max_view_range_m = 3.0;
@@ -54,13 +56,13 @@ struct RobotSpec {
 
 struct Scenario {
   std::string name;
-  std::string file;                   // where it was loaded from
+  std::string file;  // where it was loaded from
   ClockMode clock = ClockMode::kLockstep;
   SensingMode sensing = SensingMode::kDetections;
-  double control_period_s = 0.1;      // one tick: sensing out, command in
-  int physics_substeps = 10;          // Box2D steps per tick
+  double control_period_s = 0.1;  // one tick: sensing out, command in
+  int physics_substeps = 10;      // Box2D steps per tick
   int episodes = 1;
-  double episode_timeout_s = 60.0;    // sim time
+  double episode_timeout_s = 60.0;  // sim time
   std::uint64_t seed = 1;
   StartRegion ball_start;
   double ball_kick_speed_mps = 1.4;
@@ -68,7 +70,11 @@ struct Scenario {
   double command_timeout_s = 0.3;     // a robot stops when its commands are older (real time)
   Team attacking_team = Team::kBlue;  // whose goal ends an episode as a success
   Objective objective = Objective::kScore;
-  double reach_ball_m = 0.22;         // kReachBall: robot centre to ball centre
+  double reach_ball_m = 0.22;      // kReachBall: robot centre to ball centre
+  double pass_margin_m = 0.35;     // kPassObstacle: this far beyond the obstacle
+  double corridor_min_y_m = 0.40;  // kReachSideline: |y| in [min, max]...
+  double corridor_max_y_m = 0.75;
+  double corridor_goal_x_m = 0.60;  // ...and this far up the field (towards the enemy goal)
   std::vector<RobotSpec> robots;
 
   // Loads and validates; relative `config:` paths resolve against deploy/.

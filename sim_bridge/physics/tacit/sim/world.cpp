@@ -476,6 +476,30 @@ EpisodeOutcome World::tick() {
   }
   ++m.ticks;
   m.time_s = static_cast<double>(m.ticks) * m.scenario.control_period_s;
+  const double attack_dir = m.scenario.attacking_team == Team::kBlue ? 1.0 : -1.0;
+  if (m.outcome == EpisodeOutcome::kRunning && m.scenario.objective == Objective::kPassObstacle) {
+    if (m.contacts.count > 0) m.outcome = EpisodeOutcome::kFailed;
+    for (std::size_t i = 0; i < m.robots.size() && m.outcome == EpisodeOutcome::kRunning; ++i) {
+      if (m.scenario.robots[i].team != m.scenario.attacking_team) continue;
+      bool past_all = true;
+      for (std::size_t j = 0; j < m.robots.size(); ++j) {
+        if (m.scenario.robots[j].team == m.scenario.attacking_team) continue;
+        past_all &= attack_dir * (m.pose(i).x - m.pose(j).x) > m.scenario.pass_margin_m;
+      }
+      if (past_all) m.outcome = EpisodeOutcome::kGoalFor;
+    }
+  }
+  if (m.outcome == EpisodeOutcome::kRunning && m.scenario.objective == Objective::kReachSideline) {
+    for (std::size_t i = 0; i < m.robots.size(); ++i) {
+      if (m.scenario.robots[i].team != m.scenario.attacking_team) continue;
+      const Pose2 p = m.pose(i);
+      if (std::abs(p.y) >= m.scenario.corridor_min_y_m &&
+          std::abs(p.y) <= m.scenario.corridor_max_y_m &&
+          attack_dir * p.x >= m.scenario.corridor_goal_x_m) {
+        m.outcome = EpisodeOutcome::kGoalFor;
+      }
+    }
+  }
   if (m.outcome == EpisodeOutcome::kRunning && m.scenario.objective == Objective::kReachBall) {
     const Vec2 b = from_b2(m.ball->GetPosition());
     for (std::size_t i = 0; i < m.robots.size(); ++i) {

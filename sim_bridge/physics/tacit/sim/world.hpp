@@ -52,7 +52,9 @@ struct SensingFrame {
   std::size_t object_count = 0;
 };
 
-enum class EpisodeOutcome : std::uint8_t { kRunning, kGoalFor, kGoalAgainst, kTimeout };
+// kGoalFor is the attacking team's success (a goal, or the scenario's objective reached);
+// kFailed ends an objective episode as a failure (e.g. a contact while passing an obstacle).
+enum class EpisodeOutcome : std::uint8_t { kRunning, kGoalFor, kGoalAgainst, kTimeout, kFailed };
 
 class World {
  public:

@@ -1,0 +1,215 @@
+#include "tacit/arbiter/arbiter.hpp"
+
+#include <algorithm>
+#include <utility>
+
+namespace tacit::arbiter {
+
+namespace {
+
+constexpr double kMaxWeight = 1000.0;
+
+Condition condition_at(const ConfigNode& node, const std::string& key) {
+  const auto text = node.get<std::string>(key);
+  try {
+    return Condition::parse(text);
+  } catch (const ConditionError& e) {
+    node.fail(key, "bad condition \"" + text + "\": " + e.what());
+  }
+}
+
+double weight_at(const ConfigNode& node) {
+  const double w = node.number_or("weight", 1.0, 0.0, kMaxWeight);
+  if (w <= 0) node.fail("weight", "must be greater than 0 (leave a behaviour out to disable it)");
+  return w;
+}
+
+}  // namespace
+
+std::unique_ptr<Arbiter> Arbiter::from_config(const ConfigNode& root) {
+  AvoidCollisionParams avoid;
+  if (auto n = root.maybe_child("avoid_collision")) avoid = AvoidCollisionParams::from_config(*n);
+  std::unique_ptr<Arbiter> a(new Arbiter("arbiter", avoid));
+
+  const ConfigNode behaviors = root.child("behaviors");
+  const std::vector<std::string> names = behaviors.keys();
+  if (names.empty()) root.fail("behaviors", "no behaviours defined");
+  for (const std::string& name : names) {
+    a->behaviors_.push_back(BoundBehavior::from_config(behaviors.child(name)));
+  }
+  std::string defined;
+  for (const std::string& name : names) defined += (defined.empty() ? "" : ", ") + name;
+  auto behavior_at = [&](const ConfigNode& node) {
+    const auto key = node.get<std::string>("behavior");
+    const auto it = std::find(names.begin(), names.end(), key);
+    if (it == names.end()) {
+      node.fail("behavior",
+                "unknown behaviour '" + key + "' (defined under behaviors: " + defined + ")");
+    }
+    return static_cast<std::size_t>(it - names.begin());
+  };
+
+  const ConfigNode layers = root.child("layers");
+  std::size_t contributors = 0;  // behaviours that can be active in the blend at once
+  for (const ConfigNode& layer : layers.elements()) {
+    const std::vector<std::string> kind = layer.keys();
+    if (kind.size() != 1) {
+      layer.fail("", "a layer is exactly one of parallel:, sequence:, override:");
+    }
+    Layer l;
+    if (kind[0] == "parallel") {
+      l.kind = LayerKind::kParallel;
+      for (const ConfigNode& m : layer.child("parallel").elements()) {
+        m.expect_only({"behavior", "when", "weight"});
+        Entry e;
+        e.behavior = behavior_at(m);
+        e.when = m.has("when") ? condition_at(m, "when") : Condition::always();
+        e.weight = weight_at(m);
+        l.entries.push_back(std::move(e));
+      }
+      contributors += l.entries.size();
+    } else if (kind[0] == "sequence") {
+      l.kind = LayerKind::kSequence;
+      const std::vector<ConfigNode> steps = layer.child("sequence").elements();
+      for (std::size_t i = 0; i < steps.size(); ++i) {
+        const ConfigNode& s = steps[i];
+        s.expect_only({"behavior", "until", "weight"});
+        Entry e;
+        e.behavior = behavior_at(s);
+        if (s.has("until")) {
+          e.until = condition_at(s, "until");
+        } else if (i + 1 < steps.size()) {
+          s.fail("until", "missing: without it the steps after this one never run");
+        }
+        e.weight = weight_at(s);
+        l.entries.push_back(std::move(e));
+      }
+      contributors += 1;
+    } else if (kind[0] == "override") {
+      l.kind = LayerKind::kOverride;
+      const ConfigNode o = layer.child("override");
+      o.expect_only({"behavior", "when", "until"});
+      Entry e;
+      e.behavior = behavior_at(o);
+      e.when = condition_at(o, "when");
+      if (o.has("until")) e.until = condition_at(o, "until");
+      l.entries.push_back(std::move(e));
+    } else {
+      // The key's own line (fail() would name its value's, the next line for a block list).
+      throw ConfigError(layer.file(), layer.line(), layer.path() + "." + kind[0],
+                        "unknown layer (expected parallel, sequence or override)");
+    }
+    if (l.entries.empty()) layer.fail(kind[0], "empty");
+    a->layers_.push_back(std::move(l));
+  }
+  if (a->layers_.empty()) root.fail("layers", "no layers: the robot would never move");
+  if (contributors > kMaxActivations) {
+    root.fail("layers", std::to_string(contributors) +
+                            " behaviours could be blended at once; the decision explains at most " +
+                            std::to_string(kMaxActivations));
+  }
+  a->state_.resize(a->layers_.size());
+  return a;
+}
+
+std::unique_ptr<Arbiter> Arbiter::single(BoundBehavior behavior, const AvoidCollisionParams& avoid,
+                                         const char* name) {
+  std::unique_ptr<Arbiter> a(new Arbiter(name, avoid));
+  a->behaviors_.push_back(std::move(behavior));
+  Layer l;
+  l.kind = LayerKind::kParallel;
+  l.entries.push_back(Entry{.behavior = 0, .when = Condition::always()});
+  a->layers_.push_back(std::move(l));
+  a->state_.resize(1);
+  return a;
+}
+
+void Arbiter::reset() {
+  std::fill(state_.begin(), state_.end(), LayerState{});
+  previous_forward_ = 0;
+  previous_strafe_ = 0;
+}
+
+void Arbiter::update_state(const ConditionContext& context) const noexcept {
+  for (std::size_t i = 0; i < layers_.size(); ++i) {
+    const Layer& layer = layers_[i];
+    LayerState& s = state_[i];
+    switch (layer.kind) {
+      case LayerKind::kParallel:
+        break;
+      case LayerKind::kSequence:
+        while (s.step < layer.entries.size() && layer.entries[s.step].until &&
+               layer.entries[s.step].until->evaluate(context)) {
+          ++s.step;
+        }
+        break;
+      case LayerKind::kOverride: {
+        const Entry& e = layer.entries.front();
+        if (!s.triggered) {
+          s.triggered = e.when.evaluate(context);
+        } else {
+          s.triggered = e.until ? !e.until->evaluate(context) : e.when.evaluate(context);
+        }
+        break;
+      }
+    }
+  }
+}
+
+Decision Arbiter::blend(const world_model::WorldModel& world,
+                        const ConditionContext& context) const noexcept {
+  Decision d;
+  double total = 0;
+  double action_weight = 0;
+  auto add = [&](const Entry& e) {
+    const BehaviorOutput out = behaviors_[e.behavior].decide(world);
+    Activation a = out.decision.activations[0];
+    a.weight = out.contributes ? e.weight : 0.0;
+    d.explain(a);
+    if (!out.contributes) return;
+    total += e.weight;
+    d.forward += e.weight * out.decision.forward;
+    d.strafe += e.weight * out.decision.strafe;
+    d.turn += e.weight * out.decision.turn;
+    if (out.decision.action != Action::kNone && e.weight > action_weight) {
+      d.action = out.decision.action;
+      action_weight = e.weight;
+    }
+  };
+  for (std::size_t i = 0; i < layers_.size(); ++i) {
+    const Layer& layer = layers_[i];
+    if (layer.kind == LayerKind::kParallel) {
+      for (const Entry& e : layer.entries) {
+        if (e.when.evaluate(context)) add(e);
+      }
+    } else if (layer.kind == LayerKind::kSequence && state_[i].step < layer.entries.size()) {
+      add(layer.entries[state_[i].step]);
+    }
+  }
+  if (total > 0) {
+    d.forward /= total;
+    d.strafe /= total;
+    d.turn /= total;
+    for (std::size_t k = 0; k < d.activation_count; ++k) d.activations[k].weight /= total;
+  }
+  if (d.activation_count == 0) d.explain({"idle", "", 1.0, -1, 0.0});
+  return d;
+}
+
+Decision Arbiter::decide(const world_model::WorldModel& world) const noexcept {
+  const ConditionContext context{world, moving_direction_rad(previous_forward_, previous_strafe_)};
+  update_state(context);
+  std::optional<Decision> chosen;
+  for (std::size_t i = 0; i < layers_.size() && !chosen; ++i) {
+    if (layers_[i].kind != LayerKind::kOverride || !state_[i].triggered) continue;
+    BehaviorOutput out = behaviors_[layers_[i].entries.front().behavior].decide(world);
+    if (out.contributes) chosen = out.decision;
+  }
+  Decision d = chosen ? *chosen : blend(world, context);
+  if (auto emergency = avoid_collision(world, d, avoid_)) d = *emergency;
+  previous_forward_ = d.forward;
+  previous_strafe_ = d.strafe;
+  return d;
+}
+
+}  // namespace tacit::arbiter

@@ -1,0 +1,22 @@
+# Test 2 (sec. IV), attackers R1 and R2: five conditional learnt behaviours.
+#  i)   avoid object (nearest robot), taking control while a robot is in the way
+#  ii)  move in parallel (nearest teammate) without the ball and not closest to it
+#  iii) get object (ball) without the ball when closest to it (or searching for it, unseen)
+#  iv)  go sideline when holding the ball
+#  v)   get object (enemy goal) holding the ball within 1 m of the goal
+# plus the analytical avoid collision (stop; holding the ball, pass to the nearest teammate).
+controller: arbiter
+behaviors:
+  avoid: {name: avoid_object, casebase: casebases/avoid_object.csv, bind: {object: nearest_robot}}
+  parallel: {name: move_in_parallel, casebase: casebases/move_in_parallel.csv, bind: {object: nearest_teammate}}
+  get_ball: {name: get_object, casebase: casebases/get_object.csv, bind: {object: ball}}
+  sideline: {name: go_sideline, casebase: casebases/go_sideline.csv}
+  get_goal: {name: get_object, casebase: casebases/get_object.csv, bind: {object: enemy_goal}}
+layers:
+  - override: {behavior: avoid, when: "obstacle_ahead(0.5)"}
+  - parallel:
+      - {behavior: parallel, when: "not has_ball and ball_known and not closest_to_ball"}
+      - {behavior: get_ball, when: "not has_ball and (closest_to_ball or not ball_known)"}
+      - {behavior: sideline, when: "has_ball"}
+      - {behavior: get_goal, when: "has_ball and goal_within(1.0)"}
+avoid_collision: {enabled: true}

@@ -1,0 +1,23 @@
+# Evaluation of avoid_object alone (issue 3): the learnt behaviour from 50 seeded starts;
+# success: objective pass_obstacle before the timeout. Keys documented in test2.yaml.
+name: eval_avoid_object
+clock: lockstep
+sensing: detections
+episodes: 50
+objective: pass_obstacle
+episode_timeout_s: 25
+seed: 201
+attacking_team: blue
+ball:
+  start: {x: [0.85, 0.9], y: [0.65, 0.7]}
+robots:
+  - id: r1
+    team: blue
+    config: agents/learnt_avoid_object.yaml
+    start: {x: [-0.85, -0.5], y: [-0.35, 0.35], theta_deg: [-20, 20]}
+    noise: {velocity_fraction: 0.05, odometry_fraction: 0.05, range_fraction: 0.05, bearing_deg: 2, detection_probability: 0.9}
+  - id: r3
+    team: yellow
+    config: agents/stopped.yaml
+    start: {x: [-0.15, 0.25], y: [-0.25, 0.25], theta_deg: [-180, 180]}
+    noise: {velocity_fraction: 0.05, odometry_fraction: 0.05, range_fraction: 0.05, bearing_deg: 2, detection_probability: 0.9}

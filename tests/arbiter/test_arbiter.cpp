@@ -1,0 +1,344 @@
+// The arbiter: parallel blending, sequences, overrides, avoid collision, explanations, and
+// the learnt-behaviour controller as a one-member parallel set. Every behaviour runs on a
+// one-case case-base, so its output is known exactly.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "arbiter_fixtures.hpp"
+#include "tacit/arbiter/arbiter.hpp"
+#include "tacit/arbiter/controller.hpp"
+#include "tacit/arbiter/learnt_behavior_controller.hpp"
+
+namespace tacit::arbiter {
+namespace {
+
+using cbr::Behavior;
+using cbr::Output;
+using test::fill;
+using test::TempDir;
+using test::WorldBuilder;
+
+// Case-bases with recognisable outputs, and the behaviours section that binds them.
+class ArbiterTest : public ::testing::Test {
+ protected:
+  ArbiterTest() {
+    paths_["toward"] = dir_.case_base("toward.csv", Behavior::kGetObject, {1, 0, 0, 0});
+    paths_["spin"] = dir_.case_base("spin.csv", Behavior::kGetObject, {0, 0, 1, 0});
+    paths_["kick"] = dir_.case_base("kick.csv", Behavior::kGetObject, {0.5, 0, 0, 1});
+    paths_["sideline"] = dir_.case_base("sideline.csv", Behavior::kGoSideline, {0, 1, 0.5, 0});
+    paths_["avoid"] = dir_.case_base("avoid.csv", Behavior::kAvoidObject, {0, -1, 0, 0});
+    paths_["ram"] = dir_.case_base("ram.csv", Behavior::kAvoidObject, {1, 0, 0, 0});
+    paths_["parallel"] = dir_.case_base("parallel.csv", Behavior::kMoveInParallel, {-1, 0, 0, 0});
+  }
+
+  // `layers` is YAML for the layers: list, indented by two spaces.
+  std::unique_ptr<Controller> make(const std::string& layers, const std::string& extra =
+                                                                  "avoid_collision: {enabled: "
+                                                                  "false}\n") const {
+    std::string text =
+        "controller: arbiter\n"
+        "behaviors:\n"
+        "  get_ball: {name: get_object, casebase: {toward}, bind: {object: ball}}\n"
+        "  get_goal: {name: get_object, casebase: {spin}, bind: {object: enemy_goal}}\n"
+        "  shoot:    {name: get_object, casebase: {kick}, bind: {object: enemy_goal}}\n"
+        "  sideline: {name: go_sideline, casebase: {sideline}}\n"
+        "  avoid:    {name: avoid_object, casebase: {avoid}, bind: {object: nearest_robot}}\n"
+        "  ram:      {name: avoid_object, casebase: {ram}, bind: {object: nearest_robot}}\n"
+        "  parallel: {name: move_in_parallel, casebase: {parallel},"
+        " bind: {object: nearest_teammate}}\n"
+        "layers:\n" +
+        layers + extra;
+    for (const auto& [key, path] : paths_) text = fill(text, key, path);
+    return make_controller(ConfigNode::from_string(text, "agent.yaml"));
+  }
+
+  TempDir dir_;
+  std::map<std::string, std::string> paths_;
+};
+
+void expect_command(const Decision& d, double forward, double strafe, double turn) {
+  EXPECT_NEAR(d.forward, forward, 1e-12);
+  EXPECT_NEAR(d.strafe, strafe, 1e-12);
+  EXPECT_NEAR(d.turn, turn, 1e-12);
+}
+
+TEST_F(ArbiterTest, ParallelIsTheWeightedAverageOfTheActiveMembers) {
+  const auto arbiter = make(
+      "  - parallel:\n"
+      "      - {behavior: get_ball, weight: 1}\n"
+      "      - {behavior: sideline, weight: 3}\n"
+      "      - {behavior: get_goal, when: has_ball, weight: 4}\n");
+  EXPECT_STREQ(arbiter->name(), "arbiter");
+  const Decision d = arbiter->decide(WorldBuilder().ball({0.5, 0}).build());
+  // (1, 0, 0) * 1/4 + (0, 1, 0.5) * 3/4
+  expect_command(d, 0.25, 0.75, 0.375);
+  EXPECT_EQ(d.action, Action::kNone);
+  ASSERT_EQ(d.activation_count, 2u);
+  EXPECT_EQ(d.activations[0].name, "get_object");
+  EXPECT_EQ(d.activations[0].bound_object, "ball");
+  EXPECT_DOUBLE_EQ(d.activations[0].weight, 0.25);
+  EXPECT_EQ(d.activations[0].case_id, 1);
+  EXPECT_DOUBLE_EQ(d.activations[0].case_distance, 50.0);  // O_rho 50 cm from the case's 0
+  EXPECT_EQ(d.activations[1].name, "go_sideline");
+  EXPECT_EQ(d.activations[1].bound_object, "sideline");
+  EXPECT_DOUBLE_EQ(d.activations[1].weight, 0.75);
+
+  // Holding the ball, the third member joins: (1,0,0)*1 + (0,1,0.5)*3 + (0,0,1)*4, over 8.
+  const Decision held = arbiter->decide(WorldBuilder().holding_ball().build());
+  expect_command(held, 1.0 / 8, 3.0 / 8, 5.5 / 8);
+  ASSERT_EQ(held.activation_count, 3u);
+  EXPECT_EQ(held.activations[2].bound_object, "enemy_goal");
+  EXPECT_DOUBLE_EQ(held.activations[2].weight, 0.5);
+}
+
+TEST_F(ArbiterTest, TheActionIsTheHeaviestActiveMembersThatHasOne) {
+  const auto arbiter = make(
+      "  - parallel:\n"
+      "      - {behavior: shoot, weight: 1}\n"
+      "      - {behavior: sideline, weight: 5}\n");
+  const Decision d = arbiter->decide(WorldBuilder().holding_ball().build());
+  EXPECT_EQ(d.action, Action::kKick);  // the heavier member proposes none
+  expect_command(d, 0.5 / 6, 5.0 / 6, 2.5 / 6);
+}
+
+TEST_F(ArbiterTest, MembersWithoutTheirObjectAreListedButLeftOut) {
+  const auto arbiter = make(
+      "  - parallel:\n"
+      "      - {behavior: parallel}\n"
+      "      - {behavior: sideline}\n");
+  const Decision alone = arbiter->decide(WorldBuilder().build());  // no teammate known
+  expect_command(alone, 0, 1, 0.5);
+  ASSERT_EQ(alone.activation_count, 2u);
+  EXPECT_EQ(alone.activations[0].name, "move_in_parallel");
+  EXPECT_EQ(alone.activations[0].weight, 0.0);
+  EXPECT_EQ(alone.activations[1].weight, 1.0);
+
+  const Decision with_mate = arbiter->decide(WorldBuilder().teammate("r2", {0, 0.5, 0}).build());
+  expect_command(with_mate, -0.5, 0.5, 0.25);
+}
+
+TEST_F(ArbiterTest, GetObjectLooksForAnUnknownObject) {
+  const auto arbiter = make("  - parallel: [{behavior: get_ball}]\n");
+  const Decision d = arbiter->decide(WorldBuilder().build());
+  expect_command(d, 0, 0, BoundBehavior::kSearchTurn);
+  ASSERT_EQ(d.activation_count, 1u);
+  EXPECT_EQ(d.activations[0].case_id, -1);
+  EXPECT_EQ(d.activations[0].weight, 1.0);
+}
+
+TEST_F(ArbiterTest, NothingActiveStands) {
+  const auto arbiter = make("  - parallel: [{behavior: get_ball, when: false}]\n");
+  const Decision d = arbiter->decide(WorldBuilder().ball({0.5, 0}).build());
+  expect_command(d, 0, 0, 0);
+  ASSERT_EQ(d.activation_count, 1u);
+  EXPECT_EQ(d.activations[0].name, "idle");
+}
+
+TEST_F(ArbiterTest, SequenceAdvancesOnCompletionAndRestartsOnReset) {
+  auto controller = make(
+      "  - sequence:\n"
+      "      - {behavior: get_ball, until: has_ball}\n"
+      "      - {behavior: get_goal, until: \"goal_within(0.3)\"}\n");
+  auto& arbiter = dynamic_cast<Arbiter&>(*controller);
+  const auto searching = WorldBuilder().ball({0.5, 0}).build();
+  const auto holding = WorldBuilder().holding_ball().build();
+  const auto at_goal = WorldBuilder({0.8, 0, 0}).holding_ball().build();
+
+  expect_command(arbiter.decide(searching), 1, 0, 0);  // step 1: get the ball
+  EXPECT_EQ(arbiter.sequence_step(0), 0u);
+  expect_command(arbiter.decide(searching), 1, 0, 0);
+  const Decision to_goal = arbiter.decide(holding);  // got it: step 2, to the goal
+  expect_command(to_goal, 0, 0, 1);
+  EXPECT_EQ(to_goal.activations[0].bound_object, "enemy_goal");
+  EXPECT_EQ(arbiter.sequence_step(0), 1u);
+  // Steps only advance: losing the ball does not go back.
+  expect_command(arbiter.decide(searching), 0, 0, 1);
+  // At the goal the sequence is done and contributes nothing.
+  const Decision done = arbiter.decide(at_goal);
+  expect_command(done, 0, 0, 0);
+  EXPECT_EQ(done.activations[0].name, "idle");
+  EXPECT_EQ(arbiter.sequence_step(0), 2u);
+  expect_command(arbiter.decide(searching), 0, 0, 0);
+
+  arbiter.reset();  // a new episode
+  EXPECT_EQ(arbiter.sequence_step(0), 0u);
+  expect_command(arbiter.decide(searching), 1, 0, 0);
+
+  // Steps already complete are skipped in one period.
+  arbiter.reset();
+  expect_command(arbiter.decide(holding), 0, 0, 1);
+  EXPECT_EQ(arbiter.sequence_step(0), 1u);
+}
+
+TEST_F(ArbiterTest, SequenceAndParallelBlend) {
+  const auto arbiter = make(
+      "  - sequence: [{behavior: get_ball, until: has_ball}, {behavior: get_goal, weight: 3}]\n"
+      "  - parallel: [{behavior: sideline, when: has_ball}]\n");
+  expect_command(arbiter->decide(WorldBuilder().ball({0.5, 0}).build()), 1, 0, 0);
+  // (0, 0, 1) * 3/4 + (0, 1, 0.5) * 1/4
+  expect_command(arbiter->decide(WorldBuilder().holding_ball().build()), 0, 0.25, 0.875);
+}
+
+TEST_F(ArbiterTest, OverrideTakesControlWhenTriggeredAndReleasesAfter) {
+  auto controller = make(
+      "  - parallel: [{behavior: get_ball}]\n"
+      "  - override: {behavior: avoid, when: \"obstacle_ahead(0.5)\"}\n");
+  auto& arbiter = dynamic_cast<Arbiter&>(*controller);
+  const auto clear = WorldBuilder().ball({0.8, 0}).build();
+  const auto blocked = WorldBuilder().ball({0.8, 0}).opponent({0.4, 0}).build();
+
+  expect_command(arbiter.decide(clear), 1, 0, 0);
+  EXPECT_FALSE(arbiter.override_triggered(1));
+  // Walking forward with an opponent 40 cm ahead: avoid object drives alone.
+  const Decision d = arbiter.decide(blocked);
+  EXPECT_TRUE(arbiter.override_triggered(1));
+  expect_command(d, 0, -1, 0);
+  ASSERT_EQ(d.activation_count, 1u);
+  EXPECT_EQ(d.activations[0].name, "avoid_object");
+  EXPECT_EQ(d.activations[0].bound_object, "nearest_robot");
+  EXPECT_EQ(d.activations[0].weight, 1.0);
+  // The obstacle is gone: released, back to the blend.
+  expect_command(arbiter.decide(clear), 1, 0, 0);
+  EXPECT_FALSE(arbiter.override_triggered(1));
+
+  // A new episode releases a triggered override.
+  expect_command(arbiter.decide(blocked), 0, -1, 0);
+  arbiter.reset();
+  EXPECT_FALSE(arbiter.override_triggered(1));
+  expect_command(arbiter.decide(clear), 1, 0, 0);
+}
+
+TEST_F(ArbiterTest, OverrideWithAnUntilHoldsControlUntilThatHolds) {
+  auto controller = make(
+      "  - parallel: [{behavior: get_ball}]\n"
+      "  - override: {behavior: avoid, when: \"obstacle_ahead(0.5)\",\n"
+      "               until: \"not distance_below(nearest_robot, 0.6)\"}\n");
+  auto& arbiter = dynamic_cast<Arbiter&>(*controller);
+  const auto blocked = WorldBuilder().ball({0.8, 0}).opponent({0.4, 0}).build();
+  const auto beside = WorldBuilder().ball({0.8, 0}).opponent({0, -0.5}).build();
+  const auto away = WorldBuilder().ball({0.8, 0}).opponent({0, -0.7}).build();
+
+  expect_command(arbiter.decide(blocked), 0, -1, 0);
+  // Now strafing right, the opponent 40 cm ahead is out of the moving direction, but still
+  // within 60 cm: avoid object keeps control...
+  expect_command(arbiter.decide(blocked), 0, -1, 0);
+  expect_command(arbiter.decide(beside), 0, -1, 0);
+  EXPECT_TRUE(arbiter.override_triggered(1));
+  // ...until it is 60 cm away or more.
+  expect_command(arbiter.decide(away), 1, 0, 0);
+  EXPECT_FALSE(arbiter.override_triggered(1));
+}
+
+TEST_F(ArbiterTest, DefaultReleaseFollowsTheMovingDirection) {
+  auto controller = make(
+      "  - parallel: [{behavior: get_ball}]\n"
+      "  - override: {behavior: avoid, when: \"obstacle_ahead(0.5)\"}\n");
+  const auto blocked = WorldBuilder().ball({0.8, 0}).opponent({0.4, 0}).build();
+  expect_command(controller->decide(blocked), 0, -1, 0);
+  // Strafing right, the opponent is no longer in the moving direction: released...
+  expect_command(controller->decide(blocked), 1, 0, 0);
+  // ...and walking forward again, triggered again. An `until` (above) avoids this.
+  expect_command(controller->decide(blocked), 0, -1, 0);
+}
+
+TEST_F(ArbiterTest, TheFirstTriggeredOverrideWins) {
+  const auto arbiter = make(
+      "  - override: {behavior: avoid, when: has_ball}\n"
+      "  - override: {behavior: get_goal, when: true}\n");
+  expect_command(arbiter->decide(WorldBuilder().holding_ball().opponent({-0.8, 0.5}).build()), 0,
+                 -1, 0);
+  expect_command(arbiter->decide(WorldBuilder().build()), 0, 0, 1);
+  // A triggered override whose object is unknown (no robot to avoid) yields to the next.
+  expect_command(arbiter->decide(WorldBuilder().holding_ball().build()), 0, 0, 1);
+}
+
+TEST_F(ArbiterTest, AvoidCollisionOverridesEverything) {
+  // `ram` (an avoid object that walks straight on) has control; an opponent 25 cm ahead
+  // makes the collision imminent: the analytical behaviour stops the robot.
+  const auto arbiter = make(
+      "  - parallel: [{behavior: get_ball}]\n"
+      "  - override: {behavior: ram, when: \"obstacle_ahead(0.5)\"}\n",
+      "avoid_collision: {enabled: true}\n");
+  const Decision d = arbiter->decide(WorldBuilder().ball({0.8, 0}).opponent({0.25, 0}).build());
+  expect_command(d, 0, 0, 0);
+  ASSERT_EQ(d.activation_count, 1u);
+  EXPECT_EQ(d.activations[0].name, "avoid_collision");
+
+  // Holding the ball with a teammate straight ahead beyond the opponent: pass to it.
+  const Decision pass = arbiter->decide(
+      WorldBuilder().holding_ball().opponent({0.25, 0}).teammate("r2", {0.9, 0, 0}).build());
+  EXPECT_EQ(pass.action, Action::kPass);
+  EXPECT_EQ(pass.activations[0].bound_object, "nearest_teammate");
+
+  // Disabled, the override drives on.
+  const auto reckless = make(
+      "  - parallel: [{behavior: get_ball}]\n"
+      "  - override: {behavior: ram, when: \"obstacle_ahead(0.5)\"}\n");
+  expect_command(reckless->decide(WorldBuilder().ball({0.8, 0}).opponent({0.25, 0}).build()), 1, 0,
+                 0);
+}
+
+TEST_F(ArbiterTest, LearntBehaviorControllerIsAOneMemberParallelSet) {
+  std::string solo_text =
+      "controller: learnt_behavior\n"
+      "behavior: {name: get_object, casebase: {toward}, bind: {object: ball}}\n";
+  solo_text = fill(solo_text, "toward", paths_.at("toward"));
+  const auto solo = make_controller(ConfigNode::from_string(solo_text, "solo.yaml"));
+  EXPECT_STREQ(solo->name(), "learnt_behavior");
+  const auto arbiter =
+      make("  - parallel: [{behavior: get_ball}]\n", "avoid_collision: {enabled: true}\n");
+  for (const auto& world : {WorldBuilder().ball({0.5, 0.3}).build(), WorldBuilder().build(),
+                            WorldBuilder().ball({0.8, 0}).opponent({0.25, 0}).build()}) {
+    const Decision a = solo->decide(world);
+    const Decision b = arbiter->decide(world);
+    EXPECT_EQ(a.forward, b.forward);
+    EXPECT_EQ(a.strafe, b.strafe);
+    EXPECT_EQ(a.turn, b.turn);
+    EXPECT_EQ(a.action, b.action);
+    ASSERT_EQ(a.activation_count, b.activation_count);
+    for (std::size_t i = 0; i < a.activation_count; ++i) {
+      EXPECT_EQ(a.activations[i].name, b.activations[i].name);
+      EXPECT_EQ(a.activations[i].bound_object, b.activations[i].bound_object);
+      EXPECT_EQ(a.activations[i].weight, b.activations[i].weight);
+      EXPECT_EQ(a.activations[i].case_id, b.activations[i].case_id);
+    }
+  }
+}
+
+TEST_F(ArbiterTest, DecideNeitherThrowsNorAllocates) {
+  const auto arbiter = make(
+      "  - parallel:\n"
+      "      - {behavior: parallel, when: \"not has_ball and not closest_to_ball\"}\n"
+      "      - {behavior: get_ball, when: \"not has_ball and closest_to_ball\"}\n"
+      "      - {behavior: sideline, when: \"has_ball and not goal_within(1.0)\"}\n"
+      "      - {behavior: get_goal, when: \"has_ball and goal_within(1.0)\"}\n"
+      "  - sequence: [{behavior: get_ball, until: has_ball}, {behavior: shoot}]\n"
+      "  - override: {behavior: avoid, when: \"obstacle_ahead(0.5) or enemy_has_ball\"}\n",
+      "avoid_collision: {enabled: true}\n");
+  static_assert(noexcept(
+      std::declval<const Arbiter&>().decide(std::declval<const world_model::WorldModel&>())));
+  const std::vector<world_model::WorldModel> worlds{
+      WorldBuilder().ball({0.5, 0}).teammate("r2", {0.2, 0.5, 0}).build(),
+      WorldBuilder().holding_ball().teammate("r2", {0.2, 0.5, 0}).opponent({0.4, 0.1}).build(),
+      WorldBuilder({0.5, 0, 0}).holding_ball().build(),
+      WorldBuilder().ball({0.5, 0}).opponent({0.6, 0}).opponent({0.2, 0}).build(),
+  };
+  double sink = 0;
+  const long before = test::allocation_count();
+  for (int i = 0; i < 400; ++i) {
+    sink += arbiter->decide(worlds[i % worlds.size()]).turn;
+    if (i % 100 == 99) arbiter->reset();
+  }
+  EXPECT_EQ(test::allocation_count() - before, 0);
+  EXPECT_TRUE(std::isfinite(sink));
+}
+
+}  // namespace
+}  // namespace tacit::arbiter
