@@ -84,7 +84,7 @@ TEST(Scenario, GoodTextLoads) {
   const RobotSpec& r1 = s.robots[0];
   EXPECT_EQ(r1.id, "r1");
   EXPECT_EQ(r1.team, Team::kBlue);
-  EXPECT_EQ(r1.config, shipped_path("agents/test2_attacker.yaml"));
+  EXPECT_EQ(r1.config, shipped_path("agents/placeholder_attacker.yaml"));
   EXPECT_TRUE(std::filesystem::path(r1.config).is_absolute()) << r1.config;
   EXPECT_DOUBLE_EQ(r1.start.theta_min_rad, units::deg_to_rad(-30));
   EXPECT_DOUBLE_EQ(r1.noise.bearing_rad, units::deg_to_rad(2));
