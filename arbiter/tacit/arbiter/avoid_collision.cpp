@@ -25,11 +25,13 @@ std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
   const Pose2& me = world.self_pose();
   const double heading = std::atan2(proposed.strafe, proposed.forward);  // robot frame
   bool imminent = false;
+  double nearest_range = params.trigger_distance_m, nearest_bearing = 0;
   auto check = [&](Vec2 other) {
     const Polar p = polar_from(me, other);
     if (p.range < params.trigger_distance_m &&
         std::abs(wrap_angle(p.bearing - heading)) < params.cone_rad) {
       imminent = true;
+      if (p.range <= nearest_range) nearest_range = p.range, nearest_bearing = p.bearing;
     }
   };
   for (const auto& t : world.teammates()) check(t.pose.position());
@@ -47,7 +49,13 @@ std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
       return d;
     }
   }
-  d.explain({"avoid_collision", "nearest_robot", 1.0, -1, 0.0});
+  // No closer: keep only the part of the motion that does not approach the robot in the
+  // way, so the robot slides past it instead of standing in front of it for ever.
+  const double ux = std::cos(nearest_bearing), uy = std::sin(nearest_bearing);
+  const double towards = proposed.forward * ux + proposed.strafe * uy;
+  d.forward = proposed.forward - std::max(0.0, towards) * ux;
+  d.strafe = proposed.strafe - std::max(0.0, towards) * uy;
+  d.explain({"avoid_collision", "nearest_robot", 1.0, -1, nearest_range});
   return d;
 }
 

@@ -1,7 +1,10 @@
 #pragma once
 // Avoid collision, the analytical emergency behaviour (sec. III-A, IV): when a robot is
-// about to be hit in the direction of motion, stop; holding the ball, turn to the nearest
-// teammate and pass to it. It takes control from everything else while triggered.
+// about to be hit in the direction of motion, stop going towards it (the motion's component
+// towards that robot is removed, so the robot slides past instead of standing in front of it
+// for ever: the paper's plain stop deadlocks against a defender that stands still); holding
+// the ball, turn to the nearest teammate and pass to it. It takes control from everything
+// else while triggered.
 
 #include <optional>
 
