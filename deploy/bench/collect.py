@@ -14,7 +14,7 @@ def unit_of(name):
     """The last unit-like '_' part of the name: pf.error_cm_mean -> cm."""
     if name.endswith("factor"):
         return "x"
-    parts = name.rsplit(".", 1)[-1].lower().split("_")
+    parts = name.lower().replace(".", "_").split("_")
     for part in reversed(parts):
         if part in UNITS:
             return part
