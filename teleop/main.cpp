@@ -124,6 +124,26 @@ teleop::TruthSnapshot snapshot(const msg::SimTruth& t, const std::string& robot,
   return s;
 }
 
+// The trainer's command for the robot: tick 0 for a person in real time (the robot uses the
+// newest), the sim tick for the scripted trainer in lockstep.
+msg::TeleopCommand teleop_command(const std::string& robot, const std::string& behavior,
+                                  std::uint32_t seq, std::uint64_t tick, double stamp,
+                                  bool training, double forward, double strafe, double turn,
+                                  int action) {
+  msg::TeleopCommand cmd;
+  cmd.robot_id(robot);
+  cmd.sequence_number(seq);
+  cmd.tick(tick);
+  cmd.stamp(stamp);
+  cmd.training(training);
+  cmd.behavior(behavior);
+  cmd.forward(static_cast<float>(forward));
+  cmd.strafe(static_cast<float>(strafe));
+  cmd.turn(static_cast<float>(turn));
+  cmd.action(static_cast<std::uint8_t>(action));
+  return cmd;
+}
+
 struct Options {
   std::string robot, behavior, source = "demonstrator", log_path;
   std::string device = "/dev/input/js0", joystick_config;
@@ -171,18 +191,9 @@ int run_human(const Options& o, teleop::Behavior behavior) {
   auto next = Clock::now() + period;
   int status = 0;
   auto publish = [&](const teleop::OperatorCommand& c, bool train) {
-    msg::TeleopCommand cmd;
-    cmd.robot_id(o.robot);
-    cmd.sequence_number(++seq);
-    cmd.tick(0);  // a person in real time: the robot uses the newest
-    cmd.stamp(std::chrono::duration<double>(Clock::now().time_since_epoch()).count());
-    cmd.training(train);
-    cmd.behavior(o.behavior);
-    cmd.forward(static_cast<float>(c.forward));
-    cmd.strafe(static_cast<float>(c.strafe));
-    cmd.turn(static_cast<float>(c.turn));
-    cmd.action(static_cast<std::uint8_t>(c.action));
-    teleop_out.write(cmd);
+    const double now = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+    teleop_out.write(teleop_command(o.robot, o.behavior, ++seq, 0, now, train, c.forward, c.strafe,
+                                    c.turn, static_cast<int>(c.action)));
   };
   while (!contract::shutdown_requested()) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(next - Clock::now());
@@ -264,18 +275,8 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
       if (last_stamp >= 0) trained_s += t.stamp() - last_stamp;
       last_stamp = t.stamp();
       const teleop::DemoCommand c = demo.command(snap);
-      msg::TeleopCommand cmd;
-      cmd.robot_id(o.robot);
-      cmd.sequence_number(++seq);
-      cmd.tick(t.tick());
-      cmd.stamp(t.stamp());
-      cmd.training(true);
-      cmd.behavior(o.behavior);
-      cmd.forward(static_cast<float>(c.forward));
-      cmd.strafe(static_cast<float>(c.strafe));
-      cmd.turn(static_cast<float>(c.turn));
-      cmd.action(static_cast<std::uint8_t>(c.action));
-      teleop_out.write(cmd);
+      teleop_out.write(teleop_command(o.robot, o.behavior, ++seq, t.tick(), t.stamp(), true,
+                                      c.forward, c.strafe, c.turn, c.action));
       if (demo.run_finished() && !reset_asked) {
         msg::SimControl reset;
         reset.request_id(++request);
