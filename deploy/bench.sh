@@ -24,7 +24,10 @@ echo "== lockstep run: sim + 3 agent processes"
 export TACIT_DOMAIN_ID=${TACIT_DOMAIN_ID:-231}
 "$ROOT/deploy/tacit" launch "$ROOT/deploy/scenarios/test2.yaml" --episodes 10 --seed 1 \
   --report "$RAW/lockstep_run.json" --log-level warn
-python3 - "$RAW/lockstep_run.json" >>"$FIGURES.tmp" <<'PY'
+# The same episodes again, the sim also scoring the agents' estimates against the truth.
+"$ROOT/deploy/tacit" launch "$ROOT/deploy/scenarios/test2.yaml" --episodes 10 --seed 1 \
+  --report "$RAW/lockstep_scored.json" --score-localisation --log-level warn
+python3 - "$RAW/lockstep_run.json" "$RAW/lockstep_scored.json" >>"$FIGURES.tmp" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
 print(json.dumps({"name": "sim.lockstep_realtime_factor", "value": r["realtime_factor"],
@@ -32,6 +35,7 @@ print(json.dumps({"name": "sim.lockstep_realtime_factor", "value": r["realtime_f
                   % (r["episodes"], r["sim_seconds"], r["wall_seconds"])}))
 # Localisation as the whole system sees it: the agents' shared estimates against the
 # sim's truth, robots interacting (occlusion, pushing) -- harder than the filter bench.
+r = json.load(open(sys.argv[2]))
 for key, name, unit in (("pose_error_cm_mean", "system.pose_error_cm_mean", "cm"),
                         ("heading_error_deg_mean", "system.heading_error_deg_mean", "deg")):
     print(json.dumps({"name": name, "value": r[key], "unit": unit,

@@ -56,13 +56,15 @@ std::uint64_t episode_seed(std::uint64_t run_seed, std::uint32_t episode) {
 
 class SimBridge {
  public:
-  SimBridge(const sim::Scenario& scenario, contract::Participant& participant)
-      : scenario_(scenario),
+  SimBridge(const sim::Scenario& scenario, contract::Participant& participant,
+            bool score_localisation)
+      : participant_(participant),
+        scenario_(scenario),
         world_(FieldModel::standard(), scenario),
         truth_out_(participant.writer(topics::kSimTruth)),
         game_out_(participant.writer(topics::kGameState)),
         control_in_(participant.reader(topics::kSimControl)),
-        pose_in_(participant.reader(topics::kTeamPose)),
+        pose_in_(score_localisation ? participant.reader(topics::kTeamPose) : nullptr),
         status_in_(participant.reader(topics::kAgentStatus)) {
     for (const auto& r : scenario.robots) {
       sensing_out_.push_back(participant.writer(topics::kSensing, r.id));
@@ -160,6 +162,7 @@ class SimBridge {
       if (contract::shutdown_requested() || stop_) return;
     }
     spdlog::debug("warm-up done after {} ticks", tick_);
+    participant_.close(status_in_);  // only the warm-up needs the agents' status
   }
 
   // Returns false when the run must end instead (shutdown).
@@ -313,6 +316,7 @@ class SimBridge {
   // first seconds of an episode, when the filters have converged): the localisation error
   // of the whole system, as the team sees it.
   void score_estimates() {
+    if (!pose_in_) return;
     pose_in_->take([&](const msg::PoseEstimate& p) {
       if (p.tick() != tick_ || world_.episode_time_s() < kSettle_s) return;
       const int i = scenario_.robot_index(p.robot_id());
@@ -390,6 +394,7 @@ class SimBridge {
     return out;
   }
 
+  contract::Participant& participant_;
   const sim::Scenario& scenario_;
   sim::World world_;
   std::vector<contract::Writer<msg::RobotSensing>> sensing_out_;
@@ -456,7 +461,9 @@ int main(int argc, char** argv) {
   app.add_option("--clock", clock, "override the clock: lockstep or realtime")
       ->check(CLI::IsMember({"lockstep", "realtime"}));
   app.add_option("--report", report, "write a JSON summary of the run here");
-  bool controlled = false;
+  bool controlled = false, score_localisation = false;
+  app.add_flag("--score-localisation", score_localisation,
+               "compare the agents' shared pose estimates with the truth (report and summary)");
   app.add_flag("--controlled", controlled,
                "start every episode on a reset request on sim/control (deploy/tacit eval)");
   app.add_flag("--print-robots", print_robots,
@@ -481,7 +488,7 @@ int main(int argc, char** argv) {
     const int n = episodes > 0 ? episodes : scenario.episodes;
     const std::uint64_t s = seed >= 0 ? static_cast<std::uint64_t>(seed) : scenario.seed;
     tacit::contract::Participant participant({.name = "tacit_sim"});
-    SimBridge bridge(scenario, participant);
+    SimBridge bridge(scenario, participant, score_localisation);
     bridge.set_controlled(controlled);
     spdlog::info("scenario {} ({} robots, {} clock), {} episode(s), seed {}, domain {}",
                  scenario.name, scenario.robots.size(),

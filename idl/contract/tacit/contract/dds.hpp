@@ -124,6 +124,13 @@ class Participant {
         make_reader(topic_for(topic, robot), topic.reader_profile));
   }
 
+  // Deletes a reader this participant made (nothing is delivered to it any more).
+  template <typename Msg>
+  void close(std::unique_ptr<Reader<Msg>>& reader) {
+    if (reader && reader->raw()) subscriber_->delete_datareader(reader->raw());
+    reader.reset();
+  }
+
   int domain_id() const { return domain_id_; }
   const std::string& profile() const { return profile_; }
   dds::DomainParticipant* raw() const { return participant_; }
