@@ -79,8 +79,10 @@ class Progress {
   int last_decile_ = -1;
 };
 
-int run(const std::string& scenario_path, int episodes, std::uint64_t seed, const std::string& out,
+int run(const std::string& scenario_path, int episodes, std::uint64_t seed,
+        const std::vector<std::uint64_t>& given_seeds, const std::string& out,
         double episode_wall_timeout_s) {
+  if (!given_seeds.empty()) episodes = static_cast<int>(given_seeds.size());
   const sim::Scenario scenario = sim::Scenario::load(scenario_path);
   contract::Participant participant({.name = "tacit_eval"});
   auto control = participant.writer(topics::kSimControl);
@@ -115,7 +117,8 @@ int run(const std::string& scenario_path, int episodes, std::uint64_t seed, cons
   for (int k = 0; k < episodes && !contract::shutdown_requested(); ++k) {
     eval::EpisodeRow row;
     row.episode = static_cast<std::uint32_t>(k);
-    row.seed = episode_seed(seed, row.episode);
+    row.seed = given_seeds.empty() ? episode_seed(seed, row.episode)
+                                   : given_seeds[static_cast<std::size_t>(k)];
     msg::SimControl reset;
     reset.request_id(++request);
     reset.command(msg::SIM_RESET);
@@ -195,6 +198,9 @@ int main(int argc, char** argv) {
   app.add_option("--episodes", episodes, "how many episodes")->check(CLI::Range(1, 1000000));
   app.add_option("--seed", seed, "run seed (episode k gets a seed derived from it)")
       ->check(CLI::NonNegativeNumber);
+  std::vector<std::uint64_t> given_seeds;
+  app.add_option("--episode-seed", given_seeds,
+                 "run exactly these episode seeds (from a report's rows: a replay)");
   app.add_option("--out", out, "directory for report.json and episodes.csv");
   app.add_option("--episode-wall-timeout-s", timeout_s, "give up on an episode after this");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error");
@@ -202,7 +208,7 @@ int main(int argc, char** argv) {
   spdlog::set_level(spdlog::level::from_str(log_level));
   spdlog::set_pattern("[%H:%M:%S.%e] [eval] [%l] %v");
   try {
-    return run(scenario, episodes, static_cast<std::uint64_t>(seed), out, timeout_s);
+    return run(scenario, episodes, static_cast<std::uint64_t>(seed), given_seeds, out, timeout_s);
   } catch (const tacit::ConfigError& e) {
     fmt::print(stderr, "tacit-eval: {}\n", e.what());
     return tacit::kExitBadInput;
