@@ -46,14 +46,6 @@ const char* outcome_name(sim::EpisodeOutcome o) {
   return "?";
 }
 
-// The seed of episode k of a run: reproducible, and distinct per episode.
-std::uint64_t episode_seed(std::uint64_t run_seed, std::uint32_t episode) {
-  std::uint64_t z = run_seed + 0x9E3779B97F4A7C15ull * (episode + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
 class SimBridge {
  public:
   SimBridge(const sim::Scenario& scenario, contract::Participant& participant,
@@ -82,14 +74,14 @@ class SimBridge {
     std::vector<EpisodeResult> results;
     const auto started = Clock::now();
     double sim_time = 0;
-    warm_up(episode_seed(seed, 0));
+    warm_up(sim::episode_seed(seed, 0));
     for (std::uint32_t e = 0;
          e < static_cast<std::uint32_t>(episodes) && !contract::shutdown_requested() && !stop_;
          ++e) {
       if (controlled_ && !wait_for_reset(e)) break;
       EpisodeResult r;
       r.episode = e;
-      r.seed = reset_seed_ ? *reset_seed_ : episode_seed(seed, e);
+      r.seed = reset_seed_ ? *reset_seed_ : sim::episode_seed(seed, e);
       reset_seed_.reset();
       world_.reset_episode(r.seed);
       publish_game(r, msg::PHASE_RUNNING, "kick-off");

@@ -21,13 +21,6 @@ namespace msg = tacit::msg;
 namespace topics = tacit::contract::topics;
 using Clock = std::chrono::steady_clock;
 
-std::uint64_t episode_seed(std::uint64_t run_seed, std::uint32_t k) {
-  std::uint64_t z = run_seed * 0x9E3779B97F4A7C15ull + k + 1;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
 // Completed passes: the ball leaves one attacker and the next holder is a teammate.
 class PassCounter {
  public:
@@ -117,7 +110,7 @@ int run(const std::string& scenario_path, int episodes, std::uint64_t seed,
   for (int k = 0; k < episodes && !contract::shutdown_requested(); ++k) {
     eval::EpisodeRow row;
     row.episode = static_cast<std::uint32_t>(k);
-    row.seed = given_seeds.empty() ? episode_seed(seed, row.episode)
+    row.seed = given_seeds.empty() ? sim::episode_seed(seed, row.episode)
                                    : given_seeds[static_cast<std::size_t>(k)];
     msg::SimControl reset;
     reset.request_id(++request);

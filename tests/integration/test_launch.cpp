@@ -187,6 +187,20 @@ TEST(LearntBehaviors, GetObjectReachesTheBallFromSeededStarts) {
   EXPECT_GE(goals, 48) << "reached the ball in " << goals << " of " << episodes << " starts";
 }
 
+// Issue 3: the shipped go sideline case-base, alone from 50 seeded starts, reaches the side
+// line corridor near the enemy goal (|y| in [0.40, 0.75] m, x >= 0.6 m).
+TEST(LearntBehaviors, GoSidelineReachesTheCorridorTowardsTheGoal) {
+  LaunchRun run;
+  const std::string report = run.dir + "/report.json";
+  auto launch = run.launch("eval_go_sideline.yaml", {"--report", report});
+  const auto code = launch->wait_for(240s);
+  ASSERT_TRUE(code) << run.log();
+  ASSERT_EQ(*code, 0) << run.log();
+  const std::string json = read_file(report);
+  const auto goals = std::stoi(json.substr(json.find("\"goals\": ") + 9));
+  EXPECT_GE(goals, 45) << "reached the corridor in " << goals << " of 50 starts";
+}
+
 // deploy/tacit eval: episodes reset over sim/control, reports agree, the last line is the
 // machine-readable summary.
 TEST(Eval, ReportsSeededEpisodesWithoutRestartingProcesses) {

@@ -213,4 +213,11 @@ int Scenario::robot_index(const std::string& id) const {
   return -1;
 }
 
+std::uint64_t episode_seed(std::uint64_t run_seed, std::uint32_t episode) {
+  std::uint64_t z = run_seed + 0x9E3779B97F4A7C15ull * (static_cast<std::uint64_t>(episode) + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
 }  // namespace tacit::sim

@@ -54,6 +54,10 @@ struct RobotSpec {
   double max_view_range_m = 3.0;
 };
 
+// The seed of episode k of a run seeded `run_seed`: reproducible and distinct per episode
+// (the sim's own episodes and tacit-eval's both use it).
+std::uint64_t episode_seed(std::uint64_t run_seed, std::uint32_t episode);
+
 struct Scenario {
   std::string name;
   std::string file;  // where it was loaded from
