@@ -43,7 +43,6 @@ class TeamPoses {
   }
   void forget(const std::string& id) { history_.erase(id); }
   void set_roster(std::vector<std::string> teammates) { roster_ = std::move(teammates); }
-  std::size_t roster_size() const { return roster_.size(); }
   // True when every teammate on the roster that is alive (heard from in the last ticks, or
   // not yet heard from at the start of a run) has published for `tick`.
   bool have_tick(std::uint64_t tick, std::uint64_t first_tick) const {
