@@ -3,7 +3,8 @@
 #  ii)  move in parallel (nearest teammate) without the ball and not closest to it
 #  iii) get object (ball) without the ball when closest to it (or searching for it, unseen)
 #  iv)  go sideline when holding the ball
-#  v)   get object (enemy goal) holding the ball within 1 m of the goal
+#  v)   get object (enemy goal) holding the ball within 1 m of the goal, weighted 3:1 over
+#       go sideline so the robot turns in to the goal instead of into the corner
 # plus the analytical avoid collision (stop; holding the ball, pass to the nearest teammate).
 controller: arbiter
 behaviors:
@@ -18,5 +19,5 @@ layers:
       - {behavior: parallel, when: "not has_ball and ball_known and not closest_to_ball"}
       - {behavior: get_ball, when: "not has_ball and (closest_to_ball or not ball_known)"}
       - {behavior: sideline, when: "has_ball"}
-      - {behavior: get_goal, when: "has_ball and goal_within(1.0)"}
+      - {behavior: get_goal, when: "has_ball and goal_within(1.0)", weight: 3}
 avoid_collision: {enabled: true}

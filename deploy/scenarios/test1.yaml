@@ -63,3 +63,6 @@ robots:
     config: agents/stopped.yaml
     start: {x: [0.6, 0.8], y: [-0.2, 0.2], theta_deg: [150, 210]}
     noise: {velocity_fraction: 0.05, odometry_fraction: 0.05, range_fraction: 0.05, bearing_deg: 2, detection_probability: 0.9, speed_scale: 1.0, turn_bias_deg_per_m: 0}
+evaluate:
+  parallel:
+    - {robot: r1, reference: r2, distance_m: 0.6, tolerance_m: 0.15}

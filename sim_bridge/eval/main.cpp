@@ -11,6 +11,7 @@
 #include <cstdio>
 
 #include "tacit/contract/dds.hpp"
+#include "tacit/eval/judges.hpp"
 #include "tacit/eval/report.hpp"
 #include "tacit/sim/scenario.hpp"
 
@@ -46,6 +47,17 @@ class PassCounter {
   Team last_team_ = Team::kBlue;
   int passes_ = 0;
 };
+
+eval::TruthFrame to_frame(const msg::SimTruth& t) {
+  eval::TruthFrame f;
+  f.stamp_s = t.stamp();
+  f.robots.reserve(t.robots().size());
+  for (const auto& r : t.robots()) {
+    f.robots.push_back({r.robot_id().to_string(), static_cast<Team>(r.team()),
+                        Pose2{r.pose().x(), r.pose().y(), r.pose().theta()}, r.holding_ball()});
+  }
+  return f;
+}
 
 class Progress {
  public:
@@ -102,6 +114,15 @@ int run(const std::string& scenario_path, int episodes, std::uint64_t seed,
 
   std::vector<eval::EpisodeRow> rows;
   PassCounter passes(scenario.attacking_team);
+  const FieldModel field = FieldModel::standard();
+  std::vector<eval::ParallelJudge> parallel;
+  std::vector<std::string> parallel_names, defend_names;
+  for (const auto& p : scenario.evaluate.parallel) {
+    parallel.emplace_back(p);
+    parallel_names.push_back(p.robot + "~" + p.reference);
+  }
+  for (const auto& d : scenario.evaluate.defend) defend_names.push_back(d.robot);
+  eval::TruthFrame last_frame;
   Progress progress(episodes);
   const auto started = Clock::now();
   double sim_seconds = 0;
@@ -118,13 +139,19 @@ int run(const std::string& scenario_path, int episodes, std::uint64_t seed,
     reset.seed(row.seed);
     control.write(reset);
     passes.reset();
+    for (auto& j : parallel) j.reset();
+    last_frame = {};
     bool running = false, ended = false;
     auto asked = Clock::now();
     const auto episode_started = Clock::now();
     while (!ended && !contract::shutdown_requested()) {
       waiter.wait(std::chrono::milliseconds(50));
       truth->take([&](const msg::SimTruth& t) {
-        if (running && t.episode() == row.episode) passes.on_truth(t);
+        if (!running || t.episode() != row.episode) return;
+        passes.on_truth(t);
+        if (scenario.evaluate.empty()) return;
+        last_frame = to_frame(t);
+        for (auto& j : parallel) j.on_frame(last_frame);
       });
       game->take([&](const msg::GameState& g) {
         if (g.episode() != row.episode || g.seed() != row.seed) return;
@@ -149,6 +176,24 @@ int run(const std::string& scenario_path, int episodes, std::uint64_t seed,
     }
     if (!ended) break;
     row.passes = passes.passes();
+    for (const auto& j : parallel) {
+      row.parallel_in_band_s.push_back(j.in_band_s());
+      row.parallel_total_s.push_back(j.total_s());
+      row.parallel_at_end.push_back(j.at_end());
+    }
+    for (const auto& d : scenario.evaluate.defend) {
+      const int i = scenario.robot_index(d.robot);
+      const Team team = scenario.robots[static_cast<std::size_t>(i)].team;
+      const bool scored_against = (row.outcome == "goal" && team != scenario.attacking_team) ||
+                                  (row.outcome == "own_goal" && team == scenario.attacking_team);
+      row.defended.push_back(!scored_against &&
+                             eval::between_attacker_and_goal(last_frame, d, field));
+      for (const auto& r : last_frame.robots) {
+        spdlog::debug("episode {} {} ends at ({:.2f}, {:.2f}, {:.0f} deg){}", k, r.id, r.pose.x,
+                      r.pose.y, r.pose.theta * 180 / 3.14159265358979,
+                      r.holding_ball ? " with the ball" : "");
+      }
+    }
     sim_seconds += row.time_s;
     successes += row.success();
     rows.push_back(row);
@@ -160,7 +205,7 @@ int run(const std::string& scenario_path, int episodes, std::uint64_t seed,
   stop.command(msg::SIM_SHUTDOWN);
   control.write(stop);
 
-  const eval::Summary summary = eval::summarise(rows);
+  const eval::Summary summary = eval::summarise(rows, parallel_names, defend_names);
   eval::RunInfo info{scenario.name, seed, sim_seconds,
                      std::chrono::duration<double>(Clock::now() - started).count()};
   eval::write_reports(out, info, rows, summary);
@@ -171,6 +216,7 @@ int run(const std::string& scenario_path, int episodes, std::uint64_t seed,
       scenario.name, summary.successes, summary.timeouts, summary.own_goals,
       summary.time_to_goal_mean_s, summary.passes_per_episode, summary.collisions_per_episode,
       info.wall_seconds > 0 ? info.sim_seconds / info.wall_seconds : 0.0, out);
+  for (const std::string& line : eval::judge_lines(summary)) fmt::print("{}\n", line);
   fmt::print("{}\n", eval::summary_line(summary));
   std::fflush(stdout);
   const bool complete = static_cast<int>(rows.size()) == episodes &&

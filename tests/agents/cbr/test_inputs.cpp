@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "tacit/cbr/behavior.hpp"
 #include "tacit/units.hpp"
 
@@ -96,15 +98,23 @@ TEST(ComputeInputs, MoveInParallelUsesObject2) {
   EXPECT_NEAR(in[2], 70.0, 1e-9);
 }
 
-TEST(ComputeInputs, DefendObjectFieldFrameDifferences) {
+TEST(ComputeInputs, DefendObjectRobotFrameDifferences) {
+  // Facing +y (90 deg): robot-frame x is field +y, robot-frame y is field -x.
   const InputVector in =
-      compute_inputs(Behavior::kDefendObject,
-                     {.robot = {-0.5, 0.25, 2.0}, .object1 = {-1.0, 0.0}, .object2 = {0.1, -0.3}});
+      compute_inputs(Behavior::kDefendObject, {.robot = {-0.5, 0.25, std::numbers::pi / 2},
+                                               .object1 = {-1.0, 0.0},
+                                               .object2 = {0.1, -0.3}});
   ASSERT_EQ(in.size, 4u);
-  EXPECT_NEAR(in[0], -50.0, 1e-9);
-  EXPECT_NEAR(in[1], -25.0, 1e-9);
-  EXPECT_NEAR(in[2], 60.0, 1e-9);
-  EXPECT_NEAR(in[3], -55.0, 1e-9);
+  EXPECT_NEAR(in[0], -25.0, 1e-9);  // the goal is behind
+  EXPECT_NEAR(in[1], 50.0, 1e-9);   // ...and to the left
+  EXPECT_NEAR(in[2], -55.0, 1e-9);
+  EXPECT_NEAR(in[3], -60.0, 1e-9);
+  // Turning the robot changes the inputs: no heading is lost.
+  const InputVector turned =
+      compute_inputs(Behavior::kDefendObject,
+                     {.robot = {-0.5, 0.25, 0.0}, .object1 = {-1.0, 0.0}, .object2 = {0.1, -0.3}});
+  EXPECT_NEAR(turned[0], -50.0, 1e-9);
+  EXPECT_NEAR(turned[1], -25.0, 1e-9);
 }
 
 }  // namespace

@@ -1,1 +1,2 @@
 tacit_add_test(test_eval_report SOURCES test_report.cpp LIBS tacit_eval_report)
+tacit_add_test(test_eval_judges SOURCES test_judges.cpp LIBS tacit_eval_report)

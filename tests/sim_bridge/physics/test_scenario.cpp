@@ -150,6 +150,26 @@ TEST(Scenario, CameraSensingIsAccepted) {
             SensingMode::kCamera);
 }
 
+TEST(Scenario, EvaluateSectionNamesRobotsOfTheScenario) {
+  const Scenario s = parse(kGood +
+                           "evaluate:\n"
+                           "  parallel:\n"
+                           "    - {robot: r1, reference: r3, distance_m: 0.5}\n"
+                           "  defend:\n"
+                           "    - {robot: r3, tolerance_m: 0.2}\n");
+  ASSERT_EQ(s.evaluate.parallel.size(), 1u);
+  EXPECT_EQ(s.evaluate.parallel[0].reference, "r3");
+  EXPECT_DOUBLE_EQ(s.evaluate.parallel[0].distance_m, 0.5);
+  EXPECT_DOUBLE_EQ(s.evaluate.parallel[0].tolerance_m, 0.15);  // default
+  ASSERT_EQ(s.evaluate.defend.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.evaluate.defend[0].tolerance_m, 0.2);
+  EXPECT_TRUE(parse(kGood).evaluate.empty());
+  expect_error(kGood + "evaluate:\n  defend:\n    - {robot: r9}\n", "evaluate.defend[0].robot");
+  expect_error(kGood + "evaluate:\n  parallel:\n    - {robot: r1, reference: r1}\n",
+               "evaluate.parallel[0].reference");
+  expect_error(kGood + "evaluate:\n  judge: {}\n", "evaluate.judge");
+}
+
 TEST(Scenario, MissingKeys) {
   expect_error(replace(kGood, "name: unit\n", ""), "name");
   expect_error(replace(kGood, "episode_timeout_s: 60\n", ""), "episode_timeout_s");

@@ -100,11 +100,14 @@ InputVector compute_inputs(Behavior b, const Situation& s) {
                    m_to_cm(s.object2.y - s.robot.y), 0};
       in.size = 3;
       break;
-    case Behavior::kDefendObject:
-      in.values = {m_to_cm(s.object1.x - s.robot.x), m_to_cm(s.object1.y - s.robot.y),
-                   m_to_cm(s.object2.x - s.robot.x), m_to_cm(s.object2.y - s.robot.y)};
+    case Behavior::kDefendObject: {
+      // Robot frame: Table I gives no heading input for defend object, so field-frame
+      // differences would map one input to many commands (the command is in the robot frame).
+      const Vec2 o1 = s.robot.to_local(s.object1), o2 = s.robot.to_local(s.object2);
+      in.values = {m_to_cm(o1.x), m_to_cm(o1.y), m_to_cm(o2.x), m_to_cm(o2.y)};
       in.size = 4;
       break;
+    }
   }
   return in;
 }

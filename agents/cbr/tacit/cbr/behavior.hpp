@@ -64,7 +64,10 @@ struct Situation {
 // The input instance of Table I in paper units:
 //   O_rho   = range robot->object (cm)
 //   O_theta = bearing of the object relative to the robot heading, wrapped (deg)
-//   theta_ref - R_theta wrapped (deg); R_Y, Ok_X - R_X, Ok_Y - R_Y (cm, field frame).
+//   theta_ref - R_theta wrapped (deg); R_Y (cm); move_in_parallel's O2_X - R_X, O2_Y - R_Y
+//   (cm, field frame: its heading input makes the command well defined);
+//   defend_object's Ok_X - R_X, Ok_Y - R_Y (cm) in the robot frame (x ahead, y left), since
+//   Table I gives it no heading input and its command is in the robot frame.
 // Angle inputs are in [-180, 180).
 InputVector compute_inputs(Behavior b, const Situation& s);
 

@@ -15,6 +15,13 @@ struct EpisodeRow {
   double time_s = 0;    // sim time the episode lasted
   int passes = 0;       // completed passes between teammates of the attacking team
   int collisions = 0;   // robot-robot contacts begun
+  // One entry per `evaluate: parallel` spec of the scenario, in its order.
+  std::vector<double> parallel_in_band_s;  // sim time within the band
+  std::vector<double> parallel_total_s;    // sim time judged
+  std::vector<bool> parallel_at_end;       // within the band on the last frame
+  // One entry per `evaluate: defend` spec: ended between the attacker and its goal (an
+  // episode that ends in a goal against the defender's team counts as not defended).
+  std::vector<bool> defended;
   bool success() const { return outcome == "goal"; }
 };
 
@@ -37,9 +44,27 @@ struct Summary {
   double collisions_per_episode = 0;
   int timeouts = 0;
   int own_goals = 0;
+  struct Parallel {
+    std::string name;             // "<robot>~<reference>"
+    double in_band_fraction = 0;  // time-weighted over every episode
+    int at_end = 0;               // episodes ending within the band
+    Interval at_end_ci95;
+    int goal_and_at_end = 0;  // test 1: the goal is scored and the robot ends in band
+    Interval goal_and_at_end_ci95;
+  };
+  struct Defend {
+    std::string name;  // the defender
+    int defended = 0;
+    Interval ci95;
+  };
+  std::vector<Parallel> parallel;
+  std::vector<Defend> defend;
 };
 
-Summary summarise(const std::vector<EpisodeRow>& rows);
+// `parallel_names` / `defend_names` label the rows' per-spec entries (rows must have that many).
+Summary summarise(const std::vector<EpisodeRow>& rows,
+                  const std::vector<std::string>& parallel_names = {},
+                  const std::vector<std::string>& defend_names = {});
 
 struct RunInfo {
   std::string scenario;
@@ -55,5 +80,8 @@ void write_reports(const std::string& dir, const RunInfo& run, const std::vector
 
 // The last line of `deploy/tacit eval`: "success_rate=<x> ci95=<lo>,<hi> episodes=<n>".
 std::string summary_line(const Summary& s);
+
+// One line per behaviour judged, e.g. "parallel r1~r2 in_band=0.85 at_end=0.90 ci95=...".
+std::vector<std::string> judge_lines(const Summary& s);
 
 }  // namespace tacit::eval

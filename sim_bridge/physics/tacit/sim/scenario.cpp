@@ -118,6 +118,39 @@ std::string resolve_config_path(const std::string& p) {
   return path.lexically_normal().string();
 }
 
+std::string read_robot_ref(const ConfigNode& n, const std::string& key, const Scenario& s) {
+  const auto id = n.get<std::string>(key);
+  if (s.robot_index(id) < 0) n.fail(key, "no robot '" + id + "' in this scenario");
+  return id;
+}
+
+Evaluation read_evaluation(const ConfigNode& n, const Scenario& s) {
+  n.expect_only({"parallel", "defend"});
+  Evaluation e;
+  if (const auto list = n.maybe_child("parallel")) {
+    for (const ConfigNode& p : list->elements()) {
+      p.expect_only({"robot", "reference", "distance_m", "tolerance_m"});
+      ParallelEvaluation pe;
+      pe.robot = read_robot_ref(p, "robot", s);
+      pe.reference = read_robot_ref(p, "reference", s);
+      if (pe.robot == pe.reference) p.fail("reference", "must differ from robot");
+      pe.distance_m = p.number_or("distance_m", pe.distance_m, 0.0, 5.0);
+      pe.tolerance_m = p.number_or("tolerance_m", pe.tolerance_m, 0.0, 5.0);
+      e.parallel.push_back(pe);
+    }
+  }
+  if (const auto list = n.maybe_child("defend")) {
+    for (const ConfigNode& d : list->elements()) {
+      d.expect_only({"robot", "tolerance_m"});
+      DefendEvaluation de;
+      de.robot = read_robot_ref(d, "robot", s);
+      de.tolerance_m = d.number_or("tolerance_m", de.tolerance_m, 0.0, 5.0);
+      e.defend.push_back(de);
+    }
+  }
+  return e;
+}
+
 }  // namespace
 
 Scenario Scenario::load(const std::string& path) {
@@ -129,7 +162,7 @@ Scenario Scenario::load(const std::string& path) {
 Scenario Scenario::from_config(const ConfigNode& root) {
   root.expect_only({"name", "clock", "sensing", "control_period_s", "physics_substeps", "episodes",
                     "episode_timeout_s", "seed", "attacking_team", "command_timeout_s", "ball",
-                    "robots", "objective"});
+                    "robots", "objective", "evaluate"});
   const FieldModel field = FieldModel::standard();
   Scenario s;
   s.file = root.file();
@@ -203,6 +236,8 @@ Scenario Scenario::from_config(const ConfigNode& root) {
     if (const auto noise = r.maybe_child("noise")) spec.noise = read_noise(*noise);
     s.robots.push_back(std::move(spec));
   }
+  if (const auto evaluate = root.maybe_child("evaluate"))
+    s.evaluate = read_evaluation(*evaluate, s);
   return s;
 }
 

@@ -54,6 +54,24 @@ struct RobotSpec {
   double max_view_range_m = 3.0;
 };
 
+// What tacit-eval measures beside the referee's outcome (the `evaluate:` section), from
+// ground truth. The sim itself ignores it.
+struct ParallelEvaluation {   // move in parallel: `robot` keeps its distance to `reference`
+  std::string robot;          // the robot that moves in parallel
+  std::string reference;      // the teammate it keeps level with
+  double distance_m = 0.6;    // the trained distance
+  double tolerance_m = 0.15;  // in band when |distance - distance_m| <= tolerance_m
+};
+struct DefendEvaluation {  // defend object: `robot` ends between the attacker and its goal
+  std::string robot;
+  double tolerance_m = 0.15;  // at most this far from the attacker-goal segment
+};
+struct Evaluation {
+  std::vector<ParallelEvaluation> parallel;
+  std::vector<DefendEvaluation> defend;
+  bool empty() const { return parallel.empty() && defend.empty(); }
+};
+
 // The seed of episode k of a run seeded `run_seed`: reproducible and distinct per episode
 // (the sim's own episodes and tacit-eval's both use it).
 std::uint64_t episode_seed(std::uint64_t run_seed, std::uint32_t episode);
@@ -80,6 +98,7 @@ struct Scenario {
   double corridor_max_y_m = 0.75;
   double corridor_goal_x_m = 0.60;  // ...and this far up the field (towards the enemy goal)
   std::vector<RobotSpec> robots;
+  Evaluation evaluate;
 
   // Loads and validates; relative `config:` paths resolve against deploy/.
   static Scenario load(const std::string& path);
