@@ -4,3 +4,6 @@ add_dependencies(test_launch tacit-sim tacit-agent)
 tacit_add_test(test_training SOURCES test_training.cpp LIBS tacit_training_log TIMEOUT 300
                LABELS integration)
 add_dependencies(test_training tacit-sim tacit-agent tacit-teleop)
+tacit_add_test(test_experiments SOURCES test_experiments.cpp LIBS tacit_dds TIMEOUT 300
+               LABELS integration)
+add_dependencies(test_experiments tacit-sim tacit-agent tacit-eval)

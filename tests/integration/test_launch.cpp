@@ -7,6 +7,7 @@
 #include <limits>
 #include <set>
 
+#include "launch_run.hpp"
 #include "process.hpp"
 #include "tacit/contract/dds.hpp"
 
@@ -15,32 +16,6 @@ namespace {
 
 namespace topics = tacit::contract::topics;
 using namespace std::chrono_literals;
-
-int unique_domain() { return 20 + static_cast<int>(getpid() % 200); }
-
-struct LaunchRun {
-  int domain = unique_domain();
-  std::string dir;
-  LaunchRun() {
-    dir = (std::filesystem::temp_directory_path() /
-           ("tacit_it_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name()))
-              .string();
-    std::filesystem::create_directories(dir);
-  }
-  std::map<std::string, std::string> env() const {
-    return {{"TACIT_DOMAIN_ID", std::to_string(domain)}, {"TACIT_BUILD_DIR", build_dir()}};
-  }
-  std::string domain_entry() const { return "TACIT_DOMAIN_ID=" + std::to_string(domain); }
-  std::unique_ptr<ChildProcess> launch(const std::string& scenario,
-                                       std::vector<std::string> extra = {}) const {
-    std::vector<std::string> argv = {deploy_dir() + "/tacit", "launch",
-                                     deploy_dir() + "/scenarios/" + scenario};
-    argv.insert(argv.end(), extra.begin(), extra.end());
-    return std::make_unique<ChildProcess>(argv, env(), dir + "/launch.log");
-  }
-  std::string log() const { return read_file(dir + "/launch.log"); }
-};
 
 TEST(Launch, ThreeRobotLockstepEpisodeEndsAndEveryProcessExits) {
   LaunchRun run;
