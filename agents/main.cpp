@@ -116,6 +116,26 @@ msg::TrainingSample training_sample(const agent::AgentCore& core, const msg::Rob
   return t;
 }
 
+// Viewers get a stride sample of the particle cloud every few ticks, and only while one is
+// listening: an evaluation without a viewer pays nothing for it.
+constexpr std::uint64_t kParticlesEveryTicks = 3;
+constexpr std::size_t kParticlesSent = 300;
+
+msg::ParticleCloud particle_sample(const localization::ParticleFilter& filter,
+                                   const std::string& robot, const msg::RobotSensing& s) {
+  msg::ParticleCloud cloud;
+  cloud.robot_id(robot);
+  cloud.tick(s.tick());
+  cloud.stamp(s.stamp());
+  const auto n = static_cast<std::size_t>(filter.xs().size());
+  const std::size_t stride = std::max<std::size_t>(1, n / kParticlesSent);
+  for (std::size_t i = 0; i < n && cloud.x().size() < kParticlesSent; i += stride) {
+    cloud.x().push_back(filter.xs()[static_cast<Eigen::Index>(i)]);
+    cloud.y().push_back(filter.ys()[static_cast<Eigen::Index>(i)]);
+  }
+  return cloud;
+}
+
 int run(const std::string& robot, Team team, const std::string& config_path) {
   const FieldModel field = FieldModel::standard();
   const agent::AgentConfig config = agent::AgentConfig::load(config_path);
@@ -128,6 +148,7 @@ int run(const std::string& robot, Team team, const std::string& config_path) {
   auto cmd_out = participant.writer(topics::kCommand, robot);
   auto pose_out = participant.writer(topics::kTeamPose);
   auto status_out = participant.writer(topics::kAgentStatus);
+  auto particles_out = participant.writer(topics::kParticles);
   auto teleop = participant.reader(topics::kTeleop, robot);
   auto training_out = participant.writer(topics::kTrainingSample, robot);
   contract::DataWaiter waiter;
@@ -286,11 +307,12 @@ int run(const std::string& robot, Team team, const std::string& config_path) {
       if (spdlog::should_log(spdlog::level::trace)) {
         std::string why;
         for (std::size_t i = 0; i < d.activation_count; ++i) {
-          why += fmt::format(" {}({})w{:.2f}#{}", d.activations[i].name,
-                             d.activations[i].bound_object, d.activations[i].weight,
-                             d.activations[i].case_id);
+          why +=
+              fmt::format(" {}({})w{:.2f}#{}", d.activations[i].name, d.activations[i].bound_object,
+                          d.activations[i].weight, d.activations[i].case_id);
         }
-        spdlog::trace("tick {} holding {} behaviours{}", s.tick(), core.world().holding_ball(), why);
+        spdlog::trace("tick {} holding {} behaviours{}", s.tick(), core.world().holding_ball(),
+                      why);
       }
       spdlog::trace("tick {} pose {} {} {} cmd {} {} {} {} mates {} ball {}", s.tick(), est.pose.x,
                     est.pose.y, est.pose.theta, cmd.forward(), cmd.strafe(), cmd.turn(),
@@ -324,6 +346,9 @@ int run(const std::string& robot, Team team, const std::string& config_path) {
           sensing->rejected() + team_poses->rejected() + game->rejected()));
       status.pose_error_hint(static_cast<float>(core.world().self_sigma_m()));
       status_out.write(status);
+      if (s.tick() % kParticlesEveryTicks == 0 && particles_out.matched() > 0) {
+        particles_out.write(particle_sample(core.filter(), robot, s));
+      }
       if (training) {
         training_out.write(
             training_sample(core, s, cmd, trainer->behavior().to_string(), ++training_seq));

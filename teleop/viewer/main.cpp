@@ -117,10 +117,16 @@ class GameModel {
   struct Agent {
     std::deque<msg::PoseEstimate> poses;
     std::deque<msg::AgentStatus> statuses;
+    std::optional<msg::ParticleCloud> particles;
   };
 
   void on_pose(const msg::PoseEstimate& p) { keep(agents_[p.robot_id()].poses, p); }
   void on_status(const msg::AgentStatus& s) { keep(agents_[s.robot_id()].statuses, s); }
+  void on_particles(const msg::ParticleCloud& c) {
+    auto& slot = agents_[c.robot_id()].particles;
+    if (!slot) spdlog::debug("particle cloud from {} ({} particles)", c.robot_id(), c.x().size());
+    slot = c;
+  }
   void on_game(const msg::GameState& g) { game_ = g; }
 
   // Returns the episode that this truth sample ended, if it starts another one.
@@ -180,6 +186,11 @@ class GameModel {
           r.cov_xx = pose->covariance()[0];
           r.cov_xy = pose->covariance()[1];
           r.cov_yy = pose->covariance()[4];
+        }
+        if (a.particles && std::abs(a.particles->stamp() - truth_->stamp()) < kStaleAfter_s) {
+          for (std::size_t i = 0; i < a.particles->x().size(); ++i) {
+            r.particles.push_back({a.particles->x()[i], a.particles->y()[i]});
+          }
         }
         if (const auto* status = nearest(a.statuses, truth_->stamp())) {
           r.status_lines = viewer::format_status(to_view(*status));
@@ -358,6 +369,7 @@ class ViewerApp {
     auto truth_in = participant.reader(topics::kSimTruth);
     auto pose_in = participant.reader(topics::kTeamPose);
     auto status_in = participant.reader(topics::kAgentStatus);
+    auto particles_in = participant.reader(topics::kParticles);
     auto game_in = participant.reader(topics::kGameState);
     contract::DataWaiter waiter;
     waiter.attach(*truth_in);
@@ -375,6 +387,7 @@ class ViewerApp {
       waiter.wait(std::chrono::milliseconds(window_ ? 15 : 100));
       pose_in->take([&](const msg::PoseEstimate& p) { model_.on_pose(p); });
       status_in->take([&](const msg::AgentStatus& s) { model_.on_status(s); });
+      particles_in->take([&](const msg::ParticleCloud& c) { model_.on_particles(c); });
       truth_in->take([&](const msg::SimTruth& t) {
         spdlog::trace("truth tick {} stamp {:.1f} episode {}", t.tick(), t.stamp(), t.episode());
         // Truth of tick k goes out before the agents answer tick k's sensing: it is drawn
@@ -431,7 +444,8 @@ class ViewerApp {
         "viewer: {} video frame(s), {} snapshot(s), {} frame(s) dropped behind, {} "
         "invalid sample(s)",
         recorder_.frames_written(), outputs.snapshots(), outputs.dropped(),
-        truth_in->rejected() + pose_in->rejected() + status_in->rejected() + game_in->rejected());
+        truth_in->rejected() + pose_in->rejected() + status_in->rejected() + game_in->rejected() +
+            particles_in->rejected());
   }
 
  private:

@@ -25,8 +25,7 @@ class ContractTest : public ::testing::Test {
   // Writes `sample` until the reader gets it (discovery takes a moment), returns it.
   template <typename Msg, typename PubSub>
   std::optional<Msg> round_trip(const Topic<Msg, PubSub>& topic, const Msg& sample,
-                                std::string_view robot = "r1",
-                                std::uint64_t* rejected = nullptr) {
+                                std::string_view robot = "r1", std::uint64_t* rejected = nullptr) {
     auto writer = a_.writer(topic, robot);
     auto reader = b_.reader(topic, robot);
     DataWaiter waiter;
@@ -130,6 +129,15 @@ TEST_F(ContractTest, PoseCommandTeleopStatusRoundTrip) {
   auto gs = round_trip(topics::kAgentStatus, st);
   ASSERT_TRUE(gs);
   EXPECT_EQ(*gs, st);
+
+  msg::ParticleCloud pc;
+  pc.robot_id("r2");
+  pc.tick(9);
+  pc.x({0.1f, -0.5f});
+  pc.y({0.2f, 0.7f});
+  auto gcloud = round_trip(topics::kParticles, pc);
+  ASSERT_TRUE(gcloud);
+  EXPECT_EQ(*gcloud, pc);
 }
 
 TEST_F(ContractTest, SimTopicsRoundTrip) {
@@ -192,6 +200,16 @@ TEST_F(ContractTest, NonFiniteAndOutOfRangeSamplesAreRejectedAndCounted) {
   l.range(-1.0f);
   s.landmarks().push_back(l);
   EXPECT_FALSE(is_valid(s));
+
+  msg::ParticleCloud cloud;
+  cloud.robot_id("r1");
+  cloud.x({0.1f, 0.2f});
+  cloud.y({0.3f});
+  EXPECT_FALSE(is_valid(cloud));  // x and y must pair up
+  cloud.y({0.3f, std::numeric_limits<float>::quiet_NaN()});
+  EXPECT_FALSE(is_valid(cloud));
+  cloud.y({0.3f, 0.4f});
+  EXPECT_TRUE(is_valid(cloud));
 }
 
 }  // namespace

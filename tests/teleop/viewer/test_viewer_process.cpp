@@ -134,6 +134,8 @@ TEST(ViewerProcess, HeadlessSnapshotsOfASmokeGameAndExitOnFinish) {
   EXPECT_EQ(png.size(), cv::Size(1280, 680));
   EXPECT_EQ(files.front().filename().string().rfind("ep000_t", 0), 0u) << files.front();
   EXPECT_GT(count_frames(video), 0) << "the video was not finished\n" << run.log();
+  // The agents send their particle clouds while a viewer listens.
+  EXPECT_NE(run.log().find("particle cloud from r1"), std::string::npos) << run.log();
 }
 
 // Ctrl-C in the middle of a real-time game: the viewer leaves with 0 and its video is

@@ -42,6 +42,9 @@ inline constexpr Topic<PoseEstimate, PoseEstimatePubSubType> kTeamPose{"team/pos
 // agent -> viewers, recorder
 inline constexpr Topic<AgentStatus, AgentStatusPubSubType> kAgentStatus{
     "agent/status", "telemetry_writer", "telemetry_reader"};
+// agent -> viewers (keyed by robot_id)
+inline constexpr Topic<ParticleCloud, ParticleCloudPubSubType> kParticles{
+    "agent/particles", "telemetry_writer", "telemetry_reader"};
 // sim bridge -> viewers, evaluation
 inline constexpr Topic<SimTruth, SimTruthPubSubType> kSimTruth{"sim/truth", "telemetry_writer",
                                                                "telemetry_reader"};

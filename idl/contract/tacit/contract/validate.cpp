@@ -78,6 +78,19 @@ bool is_valid(const msg::AgentStatus& s) {
   return axis(s.forward()) && axis(s.strafe()) && axis(s.turn()) && action(s.action());
 }
 
+bool is_valid(const msg::ParticleCloud& s) {
+  if (!valid_robot_id(s.robot_id()) || !finite(s.stamp()) || s.x().size() != s.y().size()) {
+    return false;
+  }
+  for (std::size_t i = 0; i < s.x().size(); ++i) {
+    if (!std::isfinite(s.x()[i]) || !std::isfinite(s.y()[i]) || std::abs(s.x()[i]) > 100 ||
+        std::abs(s.y()[i]) > 100) {
+      return false;
+    }
+  }
+  return true;
+}
+
 bool is_valid(const msg::SimTruth& s) {
   if (!finite(s.stamp()) || !pose(s.ball()) || !finite(s.ball_vx()) || !finite(s.ball_vy())) {
     return false;

@@ -11,6 +11,7 @@ bool is_valid(const msg::PoseEstimate& s);
 bool is_valid(const msg::MotionCommand& s);
 bool is_valid(const msg::TeleopCommand& s);
 bool is_valid(const msg::AgentStatus& s);
+bool is_valid(const msg::ParticleCloud& s);
 bool is_valid(const msg::SimTruth& s);
 bool is_valid(const msg::GameState& s);
 bool is_valid(const msg::SimControl& s);
