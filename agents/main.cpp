@@ -169,7 +169,12 @@ int run(const std::string& robot, Team team, const std::string& config_path) {
   std::deque<msg::RobotSensing> pending;
   using Clock = std::chrono::steady_clock;
   Clock::time_point waiting_for_mates_since{};  // epoch: not waiting
-  constexpr auto kMaxWaitForMates = std::chrono::milliseconds(30);
+  // How long to wait for live teammates' previous-tick poses: in lockstep long enough that a
+  // loaded machine does not change the run (a tick costs nothing while the sim waits anyway),
+  // in real time short, since the command must go out.
+  constexpr auto kMaxWaitForMatesLockstep = std::chrono::milliseconds(250);
+  constexpr auto kMaxWaitForMatesRealTime = std::chrono::milliseconds(30);
+  bool lockstep = false;
   // The referee's game state names the players; without one (a real robot with no game
   // controller) the agent goes on after this long.
   constexpr auto kMaxWaitForRoster = std::chrono::milliseconds(500);
@@ -178,8 +183,11 @@ int run(const std::string& robot, Team team, const std::string& config_path) {
   // Training mode (sec. III-D): the trainer's command is the motion command.
   std::optional<msg::TeleopCommand> trainer;
   Clock::time_point trainer_at{};
-  constexpr auto kTrainerStale = std::chrono::milliseconds(500);       // a person, real time
-  constexpr auto kMaxWaitForTrainer = std::chrono::milliseconds(200);  // a scripted trainer
+  constexpr auto kTrainerStale = std::chrono::milliseconds(500);  // a person, real time
+  // A scripted trainer's command for the tick: a short wait, or a long one for a trainee that
+  // expects its trainer (config expect_trainer), so load never changes a training run.
+  const auto max_wait_for_trainer =
+      config.expect_trainer ? std::chrono::milliseconds(10000) : std::chrono::milliseconds(200);
   Clock::time_point waiting_for_trainer_since{};
   std::uint64_t training_seq = 0;
 
@@ -188,6 +196,7 @@ int run(const std::string& robot, Team team, const std::string& config_path) {
                                 : std::chrono::microseconds(2000));
     game->take([&](const msg::GameState& g) {
       if (g.phase() == msg::PHASE_FINISHED) finished = true;
+      lockstep = g.lockstep();
       std::vector<std::string> roster;
       for (const auto& p : g.players()) {
         const std::string id = p.robot_id().to_string();
@@ -230,14 +239,19 @@ int run(const std::string& robot, Team team, const std::string& config_path) {
       // Teammates' previous-tick poses: a short wait keeps lockstep runs deterministic.
       if (s.tick() > first_tick && !mates.have_tick(s.tick() - 1, first_tick)) {
         if (waiting_for_mates_since == Clock::time_point{}) waiting_for_mates_since = now;
-        if (now - waiting_for_mates_since < kMaxWaitForMates) break;
+        if (now - waiting_for_mates_since <
+            (lockstep ? kMaxWaitForMatesLockstep : kMaxWaitForMatesRealTime)) {
+          break;
+        }
         spdlog::debug("agent {}: tick {} without every teammate's previous pose", robot, s.tick());
       }
       waiting_for_mates_since = Clock::time_point{};
       // A scripted trainer in lockstep answers every tick: wait for its command.
-      if (trainer && trainer->training() && trainer->tick() > 0 && trainer->tick() < s.tick()) {
+      const bool scripted = trainer && trainer->training() && trainer->tick() > 0;
+      const bool expected = config.expect_trainer && s.episode() != msg::WARM_UP_EPISODE;
+      if ((scripted || expected) && (!trainer || trainer->tick() < s.tick())) {
         if (waiting_for_trainer_since == Clock::time_point{}) waiting_for_trainer_since = now;
-        if (now - waiting_for_trainer_since < kMaxWaitForTrainer) break;
+        if (now - waiting_for_trainer_since < max_wait_for_trainer) break;
         spdlog::debug("agent {}: tick {} without the trainer's command", robot, s.tick());
       }
       waiting_for_trainer_since = Clock::time_point{};

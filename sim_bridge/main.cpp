@@ -366,6 +366,7 @@ class SimBridge {
     g.episode_time(world_.episode_time_s());
     g.collisions(static_cast<std::uint32_t>(world_.collisions()));
     g.last_event(event);
+    g.lockstep(scenario_.clock == sim::ClockMode::kLockstep);
     for (const auto& robot : scenario_.robots) {
       msg::Player player;
       player.robot_id(robot.id);
@@ -396,7 +397,7 @@ class SimBridge {
   std::unique_ptr<contract::Reader<msg::SimControl>> control_in_;
   std::unique_ptr<contract::Reader<msg::PoseEstimate>> pose_in_;
   std::unique_ptr<contract::Reader<msg::AgentStatus>> status_in_;
-  static constexpr std::uint32_t kWarmUpEpisode = 0xFFFFFFFFu;
+  static constexpr std::uint32_t kWarmUpEpisode = msg::WARM_UP_EPISODE;
   double pose_error_m_ = 0, heading_error_rad_ = 0;
   std::uint64_t pose_samples_ = 0;
   contract::DataWaiter waiter_;

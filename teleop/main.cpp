@@ -26,7 +26,8 @@ namespace msg = tacit::msg;
 namespace topics = tacit::contract::topics;
 using Clock = std::chrono::steady_clock;
 
-constexpr std::uint32_t kWarmUpEpisode = 0xFFFFFFFFu;  // the sim's throw-away first episode
+constexpr std::uint32_t kWarmUpEpisode =
+    tacit::msg::WARM_UP_EPISODE;  // the sim's throw-away first episode
 
 // What each behaviour's inputs are bound to while it is trained (Table I objects).
 std::map<std::string, std::string> default_bindings(teleop::Behavior b) {
@@ -253,11 +254,16 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
   std::uint32_t seq = 0;
   double trained_s = 0, last_stamp = -1;
   bool reset_asked = false, shutdown_sent = false, finished = false;
+  std::uint64_t last_tick = UINT64_MAX;  // the tick of the last command (once stopping)
+  // Samples of ticks after the last command are not training (the robot had no command).
+  const auto record = [&](const msg::TrainingSample& s) {
+    if (s.tick() <= last_tick) recorder.on_sample(s);
+  };
   Clock::time_point shutdown_at{};
   std::uint32_t request = 0;
   while (!contract::shutdown_requested() && !finished) {
     waiter.wait(std::chrono::milliseconds(100));
-    samples->take([&](const msg::TrainingSample& s) { recorder.on_sample(s); });
+    samples->take(record);
     game->take([&](const msg::GameState& g) {
       if (g.phase() == msg::PHASE_FINISHED) finished = true;
     });
@@ -275,8 +281,9 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
       if (last_stamp >= 0) trained_s += t.stamp() - last_stamp;
       last_stamp = t.stamp();
       const teleop::DemoCommand c = demo.command(snap);
-      teleop_out.write(teleop_command(o.robot, o.behavior, ++seq, t.tick(), t.stamp(), true,
-                                      c.forward, c.strafe, c.turn, c.action));
+      // Control requests go out before this tick's command: the robot answers the tick only
+      // with the command, so the sim has the request before it can run the tick, and a seeded
+      // training run ends its runs (and itself) on the same ticks every time.
       if (demo.run_finished() && !reset_asked) {
         msg::SimControl reset;
         reset.request_id(++request);
@@ -292,12 +299,15 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
         control_out.write(stop);
         shutdown_sent = true;
         shutdown_at = Clock::now();
+        last_tick = t.tick();
         spdlog::info("demonstrator: {:.0f} s trained, stopping the sim", trained_s);
       }
+      teleop_out.write(teleop_command(o.robot, o.behavior, ++seq, t.tick(), t.stamp(), true,
+                                      c.forward, c.strafe, c.turn, c.action));
     });
     if (shutdown_sent && Clock::now() - shutdown_at > std::chrono::seconds(5)) break;
   }
-  samples->take([&](const msg::TrainingSample& s) { recorder.on_sample(s); });
+  samples->take(record);
   recorder.sync();
   fmt::print("recorded={} gaps={} write_failures={} trained_s={:.1f} log={}\n", recorder.written(),
              recorder.gaps(), recorder.failed(), trained_s, o.log_path);

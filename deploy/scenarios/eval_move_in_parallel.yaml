@@ -1,6 +1,7 @@
-# Evaluation of move_in_parallel alone (issue 3): the learnt r1 keeps level with its teammate
-# r2 (the scripted training partner, which dribbles the ball up the field) at the trained
-# distance; tacit-eval reports the share of time within 15 cm of it. Keys in test2.yaml.
+# Evaluation of move_in_parallel alone (issue 3): the learnt r1 starts beside its teammate r2
+# (the scripted training partner, which gets the ball and dribbles it up the field) at about
+# the trained distance, 0.6 m, and must keep it; tacit-eval reports the share of time within
+# 15 cm of it (eval_move_in_parallel_anywhere.yaml starts r1 anywhere). Keys in test2.yaml.
 name: eval_move_in_parallel
 clock: lockstep
 sensing: detections
@@ -14,12 +15,12 @@ robots:
   - id: r1
     team: blue
     config: agents/learnt_move_in_parallel.yaml
-    start: {x: [-0.85, -0.3], y: [-0.6, 0.6], theta_deg: [-60, 60]}
+    start: {x: [-0.8, -0.6], y: [0.5, 0.6], theta_deg: [-30, 30]}
     noise: {velocity_fraction: 0.05, odometry_fraction: 0.05, range_fraction: 0.05, bearing_deg: 2, detection_probability: 0.9}
   - id: r2
     team: blue
     config: agents/placeholder_attacker.yaml
-    start: {x: [-0.85, -0.4], y: [-0.3, 0.3], theta_deg: [-30, 30]}
+    start: {x: [-0.8, -0.6], y: [-0.05, 0.05], theta_deg: [-30, 30]}
     noise: {velocity_fraction: 0.05, odometry_fraction: 0.05, range_fraction: 0.05, bearing_deg: 2, detection_probability: 0.9}
 evaluate:
   parallel:

@@ -38,7 +38,8 @@ namespace msg = tacit::msg;
 namespace topics = tacit::contract::topics;
 namespace fs = std::filesystem;
 
-constexpr std::uint32_t kWarmUpEpisode = 0xFFFFFFFFu;  // the sim's throw-away first episode
+constexpr std::uint32_t kWarmUpEpisode =
+    tacit::msg::WARM_UP_EPISODE;       // the sim's throw-away first episode
 constexpr double kStaleAfter_s = 1.0;  // sim seconds after which an estimate is not drawn
 constexpr const char* kWindow = "tacit-viewer";
 

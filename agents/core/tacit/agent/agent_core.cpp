@@ -15,9 +15,10 @@ std::uint64_t fnv1a(const std::string& s) {
 AgentConfig AgentConfig::load(const std::string& path) {
   const ConfigNode root = ConfigNode::load_file(path);
   root.expect_only({"controller", "placeholder", "behavior", "behaviors", "layers",
-                    "avoid_collision", "localization", "world_model"});
+                    "avoid_collision", "localization", "world_model", "expect_trainer"});
   AgentConfig c;
   c.file = path;
+  c.expect_trainer = root.get_or<bool>("expect_trainer", false);
   c.controller = arbiter::make_controller(root);
   if (auto n = root.maybe_child("localization")) {
     c.localization = localization::ParticleFilterParams::from_config(*n);

@@ -19,6 +19,9 @@ struct AgentConfig {
   world_model::WorldModelParams world_model;
   // One robot per process: the controller (with its sequence state) is this robot's.
   std::shared_ptr<arbiter::Controller> controller;
+  // A trainee of a scripted trainer in lockstep: answer no tick of an episode before the
+  // trainer's command for it (so a seeded training run is the same run every time).
+  bool expect_trainer = false;
   // Throws ConfigError naming file, line and key.
   static AgentConfig load(const std::string& path);
 };
