@@ -249,7 +249,8 @@ int run(const std::string& robot, Team team, const std::string& config_path) {
       // A scripted trainer in lockstep answers every tick: wait for its command.
       const bool scripted = trainer && trainer->training() && trainer->tick() > 0;
       const bool expected = config.expect_trainer && s.episode() != msg::WARM_UP_EPISODE;
-      if ((scripted || expected) && (!trainer || trainer->tick() < s.tick())) {
+      // (A person's commands carry tick 0: once one is heard, the robot takes the newest.)
+      if ((scripted || (expected && !trainer)) && (!trainer || trainer->tick() < s.tick())) {
         if (waiting_for_trainer_since == Clock::time_point{}) waiting_for_trainer_since = now;
         if (now - waiting_for_trainer_since < max_wait_for_trainer) break;
         spdlog::debug("agent {}: tick {} without the trainer's command", robot, s.tick());
