@@ -9,6 +9,7 @@
 
 #include "tacit/agent/agent_core.hpp"
 #include "tacit/contract/dds.hpp"
+#include "tacit/perception/detector.hpp"
 
 namespace {
 
@@ -30,6 +31,17 @@ agent::Perception to_perception(const msg::RobotSensing& s) {
         {o.kind() == msg::OBJECT_BALL, static_cast<Team>(o.team()), o.bearing(), o.range()});
   }
   return p;
+}
+
+// A camera image in the sample: perception finds what it shows (in place of detections).
+void perceive(const msg::RobotSensing& s, perception::Detector& detector,
+              perception::Detections& scratch, agent::Perception& p) {
+  const auto& im = s.image();
+  if (im.width() == 0) return;
+  const cv::Mat bgr(im.height(), im.width(), CV_8UC3, const_cast<std::uint8_t*>(im.data().data()));
+  detector.detect(bgr, s.head_pan(), scratch);
+  p.landmarks = scratch.landmarks;
+  p.objects = scratch.objects;
 }
 
 // Teammates' poses by tick, so that in lockstep every agent uses the same (previous-tick)
@@ -136,9 +148,13 @@ msg::ParticleCloud particle_sample(const localization::ParticleFilter& filter,
   return cloud;
 }
 
-int run(const std::string& robot, Team team, const std::string& config_path) {
+int run(const std::string& robot, Team team, const std::string& config_path,
+        const std::string& colour_table) {
   const FieldModel field = FieldModel::standard();
   const agent::AgentConfig config = agent::AgentConfig::load(config_path);
+  perception::Detector detector(field, CameraModel::ers7(),
+                                perception::ColourTable::load_file(colour_table));
+  perception::Detections detections;
   agent::AgentCore core(robot, team, field, config);
 
   contract::Participant participant({.name = "tacit_agent_" + robot});
@@ -279,7 +295,9 @@ int run(const std::string& robot, Team team, const std::string& config_path) {
           }
           core.world().update_teammate(t, b);
         });
-      arbiter::Decision d = core.step(to_perception(s));
+      agent::Perception perceived = to_perception(s);
+      perceive(s, detector, detections, perceived);
+      arbiter::Decision d = core.step(perceived);
       const bool training = trainer && trainer->training() &&
                             (trainer->tick() > 0 || Clock::now() - trainer_at < kTrainerStale);
       if (training) {
@@ -382,9 +400,12 @@ int main(int argc, char** argv) {
   tacit::contract::install_shutdown_handler();
   CLI::App app{"tacit-agent: one robot of a Tacit team (localisation, world model, control)"};
   std::string robot, team_str, config, log_level = "info";
+  std::string colour_table = tacit::perception::ColourTable::shipped();
   app.add_option("--robot", robot, "robot id, e.g. r1 ([a-z0-9_]{1,16})")->required();
   app.add_option("--team", team_str, "blue or yellow")->required();
   app.add_option("--config", config, "agent configuration YAML")->required();
+  app.add_option("--colour-table", colour_table,
+                 "colour table YAML for camera images (default: the shipped one)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error");
   CLI11_PARSE(app, argc, argv);
   spdlog::set_level(spdlog::level::from_str(log_level));
@@ -400,7 +421,7 @@ int main(int argc, char** argv) {
     return tacit::kExitBadInput;
   }
   try {
-    return run(robot, *team, config);
+    return run(robot, *team, config, colour_table);
   } catch (const tacit::ConfigError& e) {
     fmt::print(stderr, "tacit-agent: {}\n", e.what());
     return tacit::kExitBadInput;

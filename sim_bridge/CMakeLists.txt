@@ -1,6 +1,7 @@
 # The robots' stand-in: physics, sensing and referee as a DDS-free library; tacit-sim is
 # the process shell that speaks the robots' topics.
 add_subdirectory(physics)
+add_subdirectory(camera)
 add_subdirectory(eval)
 add_executable(tacit-sim main.cpp)
-target_link_libraries(tacit-sim PRIVATE tacit_sim tacit_dds CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(tacit-sim PRIVATE tacit_sim tacit_camera tacit_dds CLI11::CLI11 spdlog::spdlog)

@@ -10,6 +10,7 @@
 #include <optional>
 #include <thread>
 
+#include "tacit/camera/renderer.hpp"
 #include "tacit/contract/dds.hpp"
 #include "tacit/sim/scenario.hpp"
 #include "tacit/sim/world.hpp"
@@ -64,6 +65,10 @@ class SimBridge {
       waiter_.attach(*cmd_in_.back());
     }
     waiter_.attach(*control_in_);
+    if (scenario.sensing == sim::SensingMode::kCamera) {
+      camera_.emplace(FieldModel::standard(), CameraModel::ers7());
+      previous_pan_.resize(scenario.robots.size(), 0.0);
+    }
     last_cmd_.resize(scenario.robots.size());
     last_cmd_time_.resize(scenario.robots.size(), Clock::time_point{});
     answered_.resize(scenario.robots.size(), false);
@@ -248,6 +253,11 @@ class SimBridge {
       s.odom().dtheta(f.odometry.theta);
       s.head_pan(static_cast<float>(f.head_pan_rad));
       s.holding_ball(f.holding_ball);
+      if (camera_) {
+        render_camera(i, f, s);
+        sensing_out_[i].write(s);
+        continue;
+      }
       for (std::size_t k = 0; k < f.landmark_count; ++k) {
         msg::LandmarkDetection d;
         d.landmark_id(static_cast<std::uint16_t>(f.landmarks[k].landmark_id));
@@ -265,6 +275,30 @@ class SimBridge {
       }
       sensing_out_[i].write(s);
     }
+  }
+
+  // `sensing: camera`: what robot i's camera sees replaces the ready-made detections.
+  void render_camera(std::size_t i, const sim::SensingFrame& f, msg::RobotSensing& s) {
+    others_.clear();
+    for (std::size_t j = 0; j < scenario_.robots.size(); ++j) {
+      if (j != i) others_.push_back({world_.robot_pose(j), scenario_.robots[j].team});
+    }
+    camera::CameraScene scene;
+    scene.viewer = world_.robot_pose(i);
+    scene.head_pan_rad = f.head_pan_rad;
+    scene.yaw_rate_radps =
+        (f.odometry.theta + wrap_angle(f.head_pan_rad - previous_pan_[i])) / scenario_.control_period_s;
+    previous_pan_[i] = f.head_pan_rad;
+    scene.others = others_;
+    scene.ball = world_.ball_position();
+    scene.frame_seed = tick_ * scenario_.robots.size() + i;
+    camera_->render(scene, frame_);
+    auto& image = s.image();
+    image.width(static_cast<std::uint16_t>(frame_.cols));
+    image.height(static_cast<std::uint16_t>(frame_.rows));
+    image.encoding(msg::IMAGE_ENCODING_BGR8);
+    const auto* bytes = frame_.ptr<std::uint8_t>(0);
+    image.data().assign(bytes, bytes + frame_.total() * frame_.elemSize());
   }
 
   void resend_sensing() {
@@ -402,6 +436,10 @@ class SimBridge {
   std::uint64_t pose_samples_ = 0;
   contract::DataWaiter waiter_;
   std::vector<msg::RobotSensing> sensing_ = std::vector<msg::RobotSensing>(16);
+  std::optional<camera::CameraRenderer> camera_;  // sensing: camera
+  cv::Mat frame_;
+  std::vector<double> previous_pan_;
+  std::vector<camera::SceneRobot> others_;
   std::vector<sim::Command> last_cmd_;
   std::vector<Clock::time_point> last_cmd_time_;
   std::vector<bool> answered_;

@@ -1,2 +1,3 @@
 add_subdirectory(localization)
 add_subdirectory(cbr)
+add_subdirectory(perception)

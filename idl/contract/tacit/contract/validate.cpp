@@ -44,7 +44,10 @@ bool is_valid(const msg::RobotSensing& s) {
       return false;
     }
   }
-  return true;
+  const auto& im = s.image();
+  if (im.width() == 0 || im.height() == 0) return im.width() == 0 && im.data().empty();
+  if (im.encoding() != msg::IMAGE_ENCODING_BGR8) return false;
+  return im.data().size() == std::size_t{im.width()} * im.height() * 3;
 }
 
 bool is_valid(const msg::PoseEstimate& s) {

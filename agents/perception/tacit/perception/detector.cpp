@@ -1,0 +1,302 @@
+#include "tacit/perception/detector.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+namespace tacit::perception {
+
+namespace {
+
+bool is_goal(const Landmark& lm) { return lm.name.rfind("goal_", 0) == 0; }
+
+int overlap(const cv::Rect& a, const cv::Rect& b) {
+  return std::min(a.x + a.width, b.x + b.width) - std::max(a.x, b.x);
+}
+
+}  // namespace
+
+Detector::Detector(const FieldModel& field, const CameraModel& camera, const ColourTable& table,
+                   const DetectorParams& params)
+    : field_(field), camera_(camera), table_(table), params_(params) {
+  robot_ = table_.require("robot", "robot detection");
+  orange_ = table_.require("orange", "ball detection");
+  pink_ = table_.require("pink", "beacons");
+  yellow_ = table_.require(team_name(Team::kYellow), "the yellow team's jerseys");
+  blue_ = table_.require(team_name(Team::kBlue), "the blue team's jerseys");
+  for (const Landmark& lm : field_.landmarks) {
+    table_.require(lm.top_colour, lm.name);
+    table_.require(lm.bottom_colour, lm.name);
+  }
+  classes_ = {robot_, orange_, pink_, yellow_, blue_};
+  components_.resize(classes_.size());
+  blobs_.reserve(64);
+  bottom_.resize(static_cast<std::size_t>(camera_.width_px));
+}
+
+int Detector::slot(int cls) const {
+  for (std::size_t i = 0; i < classes_.size(); ++i) {
+    if (classes_[i] == cls) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+void Detector::detect(const cv::Mat& bgr, double head_pan_rad, Detections& out) {
+  out.clear();
+  if (bgr.empty() || bgr.type() != CV_8UC3 || bgr.cols != camera_.width_px ||
+      bgr.rows != camera_.height_px) {
+    return;
+  }
+  table_.classify(bgr, labels_);
+  find_blobs();
+  find_robots(head_pan_rad, out);  // first: their jerseys are not goals
+  find_beacons(head_pan_rad, out);
+  find_goals(head_pan_rad, out);
+  find_ball(head_pan_rad, out);
+}
+
+void Detector::find_blobs() {
+  blobs_.clear();
+  for (std::size_t s = 0; s < classes_.size(); ++s) {
+    cv::compare(labels_, classes_[s] + 1, mask_, cv::CMP_EQ);
+    const int n =
+        cv::connectedComponentsWithStats(mask_, components_[s], stats_, centroids_, 8, CV_32S);
+    for (int k = 1; k < n; ++k) {
+      Blob b;
+      b.cls = classes_[s];
+      b.label = k;
+      b.box = cv::Rect(stats_.at<int>(k, cv::CC_STAT_LEFT), stats_.at<int>(k, cv::CC_STAT_TOP),
+                       stats_.at<int>(k, cv::CC_STAT_WIDTH), stats_.at<int>(k, cv::CC_STAT_HEIGHT));
+      b.area = stats_.at<int>(k, cv::CC_STAT_AREA);
+      b.cu = centroids_.at<double>(k, 0) + 0.5;
+      b.cv = centroids_.at<double>(k, 1) + 0.5;
+      if (b.area >= 2) blobs_.push_back(b);
+    }
+  }
+}
+
+double Detector::panel_range(double u, int v_top, int v_bottom, double z_top,
+                             double z_bottom) const {
+  const bool top_seen = v_top > 0, bottom_seen = v_bottom < camera_.height_px;
+  const double tt = std::tan(camera_.elevation(u, v_top));
+  const double tb = std::tan(camera_.elevation(u, v_bottom));
+  if (top_seen && bottom_seen && tt - tb > 1e-6) return (z_top - z_bottom) / (tt - tb);
+  if (bottom_seen && z_bottom < 0 && tb < -1e-6) return z_bottom / tb;
+  if (top_seen && z_top > 0 && tt > 1e-6) return z_top / tt;
+  if (top_seen && z_top < 0 && tt < -1e-6) return z_top / tt;
+  return -1;
+}
+
+void Detector::find_robots(double pan, Detections& out) {
+  const double h = camera_.height_m;
+  for (Blob& body : blobs_) {
+    if (body.cls != robot_ || body.area < params_.min_robot_area_px) continue;
+    // The jersey: the band right above the body.
+    const cv::Rect band =
+        cv::Rect(body.box.x, body.box.y - body.box.height, body.box.width, body.box.height) &
+        cv::Rect(0, 0, labels_.cols, labels_.rows);
+    int yellow = 0, blue = 0;
+    for (int v = band.y; v < band.y + band.height; ++v) {
+      const auto* row = labels_.ptr<std::uint8_t>(v);
+      for (int u = band.x; u < band.x + band.width; ++u) {
+        yellow += row[u] == yellow_ + 1;
+        blue += row[u] == blue_ + 1;
+      }
+    }
+    body.used = true;
+    for (Blob& b : blobs_) {
+      if ((b.cls == yellow_ || b.cls == blue_) && !b.used &&
+          overlap(b.box, body.box) >= std::min(b.box.width, body.box.width) / 2 &&
+          std::abs(b.box.y + b.box.height - body.box.y) <= 3) {
+        b.used = true;
+      }
+    }
+    if (yellow == 0 && blue == 0) continue;  // whose is it? (jersey hidden)
+    const double r = panel_range(body.cu, body.box.y, body.box.y + body.box.height,
+                                 Appearance::robot_body_top_m - h, Appearance::robot_body_bottom_m - h);
+    if (!in_range(r)) continue;
+    const Team team = blue > yellow ? Team::kBlue : Team::kYellow;
+    const double bearing = wrap_angle(camera_.azimuth(body.cu, body.cv) + pan);
+    out.objects.push_back({false, team, bearing, r});
+    out.sightings.push_back({Sighting::Kind::kRobot, -1, team, body.box, bearing, r});
+  }
+}
+
+void Detector::find_beacons(double pan, Detections& out) {
+  const double base = field_.wall_height_m - camera_.height_m;  // beacon bottom, above the camera
+  for (Blob& p : blobs_) {
+    if (p.cls != pink_ || p.area < params_.min_beacon_half_area_px) continue;
+    Blob* best = nullptr;
+    int best_overlap = 0;
+    bool other_on_top = false;
+    for (Blob& c : blobs_) {
+      if ((c.cls != yellow_ && c.cls != blue_) || c.used ||
+          c.area < params_.min_beacon_half_area_px) {
+        continue;
+      }
+      const int o = overlap(p.box, c.box);
+      if (o < std::min(p.box.width, c.box.width) / 2 || o <= best_overlap) continue;
+      const bool above = c.cv < p.cv;
+      const int gap = above ? p.box.y - (c.box.y + c.box.height) : c.box.y - (p.box.y + p.box.height);
+      if (gap < -2 || gap > params_.max_stack_gap_px) continue;
+      best = &c;
+      best_overlap = o;
+      other_on_top = above;
+    }
+    if (!best) continue;
+    best->used = true;
+    p.used = true;
+    const std::string& other = table_.classes()[static_cast<std::size_t>(best->cls)].name;
+    const std::string& pink = table_.classes()[static_cast<std::size_t>(pink_)].name;
+    const std::string& top = other_on_top ? other : pink;
+    const std::string& bottom = other_on_top ? pink : other;
+    const Landmark* lm = nullptr;
+    for (const Landmark& l : field_.landmarks) {
+      if (!is_goal(l) && l.top_colour == top && l.bottom_colour == bottom) lm = &l;
+    }
+    if (!lm) continue;
+    const cv::Rect box = p.box | best->box;
+    // Cut by the image's side: the centre (the bearing) is unknown.
+    if (box.x == 0 || box.x + box.width == labels_.cols) continue;
+    const double u = box.x + 0.5 * box.width;
+    double r = panel_range(u, box.y, box.y + box.height, base + lm->height_m, base);
+    if (box.y == 0 && box.y + box.height == labels_.rows) {
+      r = camera_.fx() * 2.0 * lm->radius_m / box.width;  // only its width is left
+    }
+    if (!in_range(r)) continue;
+    // Its width must fit the range (else it is two things that happen to touch).
+    const double expected_width = camera_.fx() * 2.0 * lm->radius_m / r;
+    if (box.width < 0.5 * expected_width - 1.5 || box.width > 1.6 * expected_width + 1.5) continue;
+    const double bearing = wrap_angle(camera_.azimuth(u, box.y + 0.5 * box.height) + pan);
+    out.landmarks.push_back({lm->id, r, bearing});
+    out.sightings.push_back({Sighting::Kind::kLandmark, lm->id, Team::kBlue, box, bearing, r});
+  }
+}
+
+void Detector::find_goals(double pan, Detections& out) {
+  for (const Landmark& lm : field_.landmarks) {
+    if (!is_goal(lm)) continue;
+    const int cls = table_.index_of(lm.top_colour);
+    Blob* goal = nullptr;
+    for (Blob& b : blobs_) {
+      if (b.cls == cls && !b.used && b.area >= params_.min_goal_area_px &&
+          (!goal || b.area > goal->area)) {
+        goal = &b;
+      }
+    }
+    if (!goal) continue;
+    goal->used = true;
+    const cv::Rect& box = goal->box;
+    if (box.x == 0 || box.x + box.width == labels_.cols) continue;  // a post is out of view
+    const cv::Mat& comp = components_[static_cast<std::size_t>(slot(cls))];
+    // The posts stand on the carpet nearer than anything else of the goal in their
+    // direction: they are the lowest points (in the image) of the blob's bottom profile, with
+    // the goal's back, farther, between them. (Over a side wall the camera may see the back
+    // wall beyond a post, so the blob's extreme columns need not be posts.)
+    int* bottom = bottom_.data();
+    for (int u = box.x; u < box.x + box.width; ++u) bottom[u] = -1;
+    for (int v = box.y; v < box.y + box.height; ++v) {
+      const int* row = comp.ptr<int>(v);
+      for (int u = box.x; u < box.x + box.width; ++u) {
+        if (row[u] == goal->label) bottom[u] = v;
+      }
+    }
+    int u1 = box.x;
+    for (int u = box.x; u < box.x + box.width; ++u) {
+      if (bottom[u] > bottom[u1]) u1 = u;
+    }
+    // A post's columns: around u, as low as it, no wider than a post at `range_m`.
+    auto plateau = [&](int u, double range_m, int& a, int& b) {
+      const int max_width =
+          1 + static_cast<int>(camera_.fx() * 2 * Appearance::post_half_width_m / range_m);
+      a = b = u;
+      for (bool grew = true; grew && b - a + 1 < max_width;) {
+        grew = false;
+        if (a > box.x && bottom[a - 1] >= bottom[u]) --a, grew = true;
+        if (b - a + 1 < max_width && b < box.x + box.width - 1 && bottom[b + 1] >= bottom[u]) {
+          ++b, grew = true;
+        }
+      }
+    };
+    auto foot_range = [&](int u) {
+      const auto g = camera_.ground_point(u + 0.5, bottom[u] + 1);
+      return g ? g->norm() : 1.0;
+    };
+    int a1 = 0, b1 = 0;
+    plateau(u1, foot_range(u1), a1, b1);
+    if (bottom[u1] + 1 >= labels_.rows) continue;  // its foot is cut off
+    const auto first = camera_.ground_point(0.5 * (a1 + b1 + 1), bottom[u1] + 1);
+    if (!first) continue;
+    // The other post: on either side, the lowest column beyond a dip; of the two, the one
+    // that makes the goal as wide as it is. With no dip anywhere (far away, the back is
+    // close behind the posts in the image) the blob's farther end.
+    std::optional<Vec2> second;
+    double best_error = 0.3 * field_.goal_width_m;
+    auto consider = [&](int u2) {
+      if (bottom[u2] < 0 || bottom[u2] + 1 >= labels_.rows) return;
+      int a2 = 0, b2 = 0;
+      plateau(u2, foot_range(u2), a2, b2);
+      const auto p = camera_.ground_point(0.5 * (a2 + b2 + 1), bottom[u2] + 1);
+      if (!p) return;
+      const double error = std::abs((*p - *first).norm() - field_.goal_width_m);
+      if (error < best_error) {
+        best_error = error;
+        second = p;
+      }
+    };
+    bool any_dip = false;
+    for (int dir : {-1, 1}) {
+      const int end = dir < 0 ? box.x - 1 : box.x + box.width;
+      int highest = bottom[u1], u2 = -1;
+      for (int u = dir < 0 ? a1 - 1 : b1 + 1; u != end; u += dir) {
+        if (bottom[u] < 0) continue;
+        highest = std::min(highest, bottom[u]);
+        if (bottom[u] > highest + 1 && (u2 < 0 || bottom[u] > bottom[u2])) u2 = u;
+      }
+      if (u2 >= 0) {
+        any_dip = true;
+        consider(u2);
+      }
+    }
+    if (!any_dip) {
+      const int far_end = (a1 - box.x > box.x + box.width - 1 - b1) ? box.x : box.x + box.width - 1;
+      if (far_end < a1 - 2 || far_end > b1 + 2) consider(far_end);
+    }
+    if (!second) continue;
+    const auto left = first, right = second;
+    const Vec2 centre = 0.5 * (*left + *right);
+    const double r = centre.norm();
+    if (!in_range(r)) continue;
+    const double bearing = wrap_angle(centre.angle() + pan);
+    out.landmarks.push_back({lm.id, r, bearing});
+    out.sightings.push_back({Sighting::Kind::kLandmark, lm.id, Team::kBlue, box, bearing, r});
+  }
+}
+
+void Detector::find_ball(double pan, Detections& out) {
+  const Blob* ball = nullptr;
+  for (const Blob& b : blobs_) {
+    if (b.cls != orange_ || b.area < params_.min_ball_area_px) continue;
+    const bool cut = b.box.x == 0 || b.box.y == 0 || b.box.x + b.box.width == labels_.cols ||
+                     b.box.y + b.box.height == labels_.rows;
+    const double aspect = static_cast<double>(b.box.width) / b.box.height;
+    if (!cut && (aspect < 0.5 || aspect > 2.0)) continue;  // a seam, not a ball
+    if (!ball || b.area > ball->area) ball = &b;
+  }
+  if (!ball) return;
+  const double h = camera_.height_m;
+  double r = -1;
+  if (ball->box.y + ball->box.height < labels_.rows) {
+    const double e = camera_.elevation(ball->cu, ball->cv);  // the centre, a radius up
+    if (e < -1e-6) r = (h - Appearance::ball_radius_m) / std::tan(-e);
+  } else if (ball->box.y > 0) {
+    const double e = camera_.elevation(ball->cu, ball->box.y);  // the top, cut below
+    if (e < -1e-6) r = (h - 2 * Appearance::ball_radius_m) / std::tan(-e);
+  }
+  if (!in_range(r)) return;
+  const double bearing = wrap_angle(camera_.azimuth(ball->cu, ball->cv) + pan);
+  out.objects.push_back({true, Team::kBlue, bearing, r});
+  out.sightings.push_back({Sighting::Kind::kBall, -1, Team::kBlue, ball->box, bearing, r});
+}
+
+}  // namespace tacit::perception

@@ -1,0 +1,205 @@
+// The detector on images rendered by the sim's camera from known poses: every landmark fully
+// in view is found with its bearing within 2 degrees and its range within 10 %, nothing is
+// reported that is not there, and the ball and the robots are found with their team.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "tacit/camera/renderer.hpp"
+#include "tacit/perception/detector.hpp"
+
+namespace tacit::perception {
+namespace {
+
+constexpr double kDeg = kPi / 180.0;
+constexpr double kBearingTolerance_rad = 2.0 * kDeg;
+constexpr double kRangeTolerance = 0.10;
+
+struct Rig {
+  explicit Rig(camera::CameraNoise noise = {})
+      : field(FieldModel::standard()),
+        cam(CameraModel::ers7()),
+        renderer(field, cam, noise),
+        detector(field, cam, ColourTable::load_file(ColourTable::shipped())) {}
+
+  Detections look(const Pose2& pose, double pan, std::optional<Vec2> ball = std::nullopt,
+                  std::vector<camera::SceneRobot> others = {}, double yaw_rate = 0,
+                  std::uint64_t seed = 1) {
+    camera::CameraScene scene;
+    scene.viewer = pose;
+    scene.head_pan_rad = pan;
+    scene.yaw_rate_radps = yaw_rate;
+    scene.others = others;
+    scene.ball = ball;
+    scene.frame_seed = seed;
+    renderer.render(scene, image);
+    Detections d;
+    detector.detect(image, pan, d);
+    return d;
+  }
+
+  // Whether a head-frame point is inside the image, `margin_px` from its border.
+  bool in_image(const Pose2& pose, double pan, Vec2 p, double z, double margin_px) const {
+    const Pose2 head{pose.x, pose.y, pose.theta + pan};
+    const Vec2 l = head.to_local(p);
+    const auto uv = cam.project({l.x, l.y, z - cam.height_m});
+    return uv && uv->x >= margin_px && uv->x <= cam.width_px - margin_px && uv->y >= margin_px &&
+           uv->y <= cam.height_px - margin_px;
+  }
+  // Wholly in view: a beacon's coloured part, or both of a goal's posts down to the carpet.
+  bool fully_in_view(const Pose2& pose, double pan, const Landmark& lm) const {
+    const Pose2 head{pose.x, pose.y, pose.theta + pan};
+    if (lm.name.rfind("goal_", 0) == 0) {
+      for (double sy : {-1.0, 1.0}) {
+        const Vec2 post{lm.position.x, sy * 0.5 * field.goal_width_m};
+        if (!in_image(pose, pan, post, 0.0, 3) || !in_image(pose, pan, post, lm.height_m, 3)) {
+          return false;
+        }
+      }
+      return true;
+    }
+    const Vec2 d = lm.position - head.position();
+    const Vec2 side{-d.y / d.norm() * lm.radius_m, d.x / d.norm() * lm.radius_m};
+    const double z0 = field.wall_height_m, z1 = z0 + lm.height_m;
+    for (const Vec2 p : {lm.position - side, lm.position + side}) {
+      if (!in_image(pose, pan, p, z0, 2) || !in_image(pose, pan, p, z1, 2)) return false;
+    }
+    return true;
+  }
+  // Any part of it in the horizontal field of view.
+  bool partly_in_view(const Pose2& pose, double pan, const Landmark& lm) const {
+    const Polar p = polar_from({pose.x, pose.y, pose.theta + pan}, lm.position);
+    const double half = std::atan2(lm.radius_m, p.range);
+    return std::abs(p.bearing) < 0.5 * cam.hfov_rad + half;
+  }
+
+  FieldModel field;
+  CameraModel cam;
+  camera::CameraRenderer renderer;
+  Detector detector;
+  cv::Mat image;
+};
+
+struct SweepResult {
+  int in_view = 0, found = 0, reported = 0;
+};
+
+// Poses all over the field, every heading, three pan angles.
+SweepResult sweep(Rig& rig, double yaw_rate) {
+  SweepResult out;
+  std::uint64_t seed = 0;
+  for (double x = -0.8; x <= 0.81; x += 0.2) {
+    for (double y = -0.6; y <= 0.61; y += 0.2) {
+      for (int k = 0; k < 12; ++k) {
+        for (double pan : {-1.0, 0.0, 1.0}) {
+          const Pose2 pose{x, y, wrap_angle(k * kPi / 6 + 0.1)};
+          const Detections d = rig.look(pose, pan, std::nullopt, {}, yaw_rate, ++seed);
+          for (const auto& o : d.landmarks) {
+            ++out.reported;
+            const Landmark& lm = rig.field.landmarks[static_cast<std::size_t>(o.landmark_id)];
+            const Polar truth = polar_from(pose, lm.position);
+            SCOPED_TRACE(lm.name + " from " + std::to_string(x) + "," + std::to_string(y) + "," +
+                         std::to_string(pose.theta) + " pan " + std::to_string(pan));
+            EXPECT_TRUE(rig.partly_in_view(pose, pan, lm)) << "invented";
+            EXPECT_LE(std::abs(wrap_angle(o.bearing_rad - truth.bearing)), kBearingTolerance_rad);
+            EXPECT_LE(std::abs(o.range_m - truth.range), kRangeTolerance * truth.range)
+                << "range " << o.range_m << " truth " << truth.range;
+          }
+          for (const Landmark& lm : rig.field.landmarks) {
+            if (!rig.fully_in_view(pose, pan, lm)) continue;
+            ++out.in_view;
+            bool found = false;
+            for (const auto& o : d.landmarks) found = found || o.landmark_id == lm.id;
+            out.found += found;
+          }
+        }
+      }
+    }
+  }
+  return out;
+}
+
+TEST(Detector, FindsLandmarksFromKnownPosesWithinTolerances) {
+  Rig rig;
+  const SweepResult r = sweep(rig, 0.0);
+  std::printf("landmarks fully in view %d, found %d, reported %d\n", r.in_view, r.found,
+              r.reported);
+  ASSERT_GT(r.in_view, 300);  // the sweep does look at things
+  EXPECT_GE(r.found, 0.97 * r.in_view);
+}
+
+TEST(Detector, FindsLandmarksWithMotionBlur) {
+  Rig rig;  // default exposure; the head sweeping at 2 rad/s smears the image
+  const SweepResult r = sweep(rig, 2.0);
+  std::printf("landmarks fully in view %d, found %d, reported %d\n", r.in_view, r.found,
+              r.reported);
+  EXPECT_GE(r.found, 0.95 * r.in_view);
+}
+
+TEST(Detector, ReportsNoLandmarkWhenNoneIsInView) {
+  Rig rig;
+  // Towards the +y wall from near it, between the beacons; and the -y corner from close by.
+  for (const Pose2 pose : {Pose2{0.0, 0.5, kPi / 2}, Pose2{0.0, -0.5, -kPi / 2},
+                           Pose2{0.85, 0.6, 0.3}}) {
+    for (const Landmark& lm : rig.field.landmarks) ASSERT_FALSE(rig.partly_in_view(pose, 0, lm));
+    const Detections d = rig.look(pose, 0.0);
+    EXPECT_TRUE(d.landmarks.empty()) << d.landmarks.size() << " landmark(s), first id "
+                                     << (d.landmarks.empty() ? -1 : d.landmarks[0].landmark_id);
+  }
+}
+
+TEST(Detector, FindsTheBall) {
+  Rig rig;
+  int seen = 0;
+  for (double dist : {0.3, 0.5, 0.8, 1.2, 1.6}) {
+    for (double b : {-0.35, 0.0, 0.2}) {
+      const Pose2 pose{-0.7, 0.1, 0.0};  // the farthest ball is still on the field
+      const Vec2 ball = pose.to_world({dist * std::cos(b), dist * std::sin(b)});
+      const Detections d = rig.look(pose, 0.0, ball);
+      ASSERT_EQ(d.objects.size(), 1u) << "ball at " << dist << " m, " << b << " rad";
+      EXPECT_TRUE(d.objects[0].is_ball);
+      EXPECT_LE(std::abs(wrap_angle(d.objects[0].bearing_rad - b)), kBearingTolerance_rad);
+      EXPECT_LE(std::abs(d.objects[0].range_m - dist), kRangeTolerance * dist)
+          << "ball at " << dist << " m, " << b << " rad";
+      ++seen;
+    }
+  }
+  EXPECT_EQ(seen, 15);
+  // Behind the robot: not seen.
+  EXPECT_TRUE(rig.look({0, 0, 0}, 0.0, Vec2{-0.5, 0}).objects.empty());
+}
+
+TEST(Detector, FindsRobotsWithTheirTeamAndTakesNoJerseyForAGoal) {
+  Rig rig;
+  const Pose2 pose{0.0, -0.3, kPi / 2};  // looking towards +y: no goal in view
+  for (Team team : {Team::kBlue, Team::kYellow}) {
+    for (double dist : {0.5, 0.8, 0.95}) {  // the last near the far wall
+      const Vec2 other{0.15, pose.y + dist};
+      const Detections d = rig.look(pose, 0.0, std::nullopt, {{{other.x, other.y, 0.0}, team}});
+      const Polar truth = polar_from(pose, other);
+      ASSERT_EQ(d.objects.size(), 1u);
+      EXPECT_FALSE(d.objects[0].is_ball);
+      EXPECT_EQ(d.objects[0].team, team);
+      EXPECT_LE(std::abs(wrap_angle(d.objects[0].bearing_rad - truth.bearing)),
+                kBearingTolerance_rad);
+      EXPECT_LE(std::abs(d.objects[0].range_m - truth.range), kRangeTolerance * truth.range);
+      for (const auto& l : d.landmarks) {
+        EXPECT_EQ(rig.field.landmarks[static_cast<std::size_t>(l.landmark_id)].name.rfind("goal", 0),
+                  std::string::npos);
+      }
+    }
+  }
+}
+
+TEST(Detector, IgnoresImagesOfTheWrongSize) {
+  Rig rig;
+  Detections d;
+  rig.detector.detect(cv::Mat(10, 10, CV_8UC3, cv::Scalar(0, 110, 255)), 0.0, d);
+  EXPECT_TRUE(d.landmarks.empty());
+  EXPECT_TRUE(d.objects.empty());
+}
+
+}  // namespace
+}  // namespace tacit::perception
