@@ -286,8 +286,8 @@ class SimBridge {
     camera::CameraScene scene;
     scene.viewer = world_.robot_pose(i);
     scene.head_pan_rad = f.head_pan_rad;
-    scene.yaw_rate_radps =
-        (f.odometry.theta + wrap_angle(f.head_pan_rad - previous_pan_[i])) / scenario_.control_period_s;
+    scene.yaw_rate_radps = (f.odometry.theta + wrap_angle(f.head_pan_rad - previous_pan_[i])) /
+                           scenario_.control_period_s;
     previous_pan_[i] = f.head_pan_rad;
     scene.others = others_;
     scene.ball = world_.ball_position();

@@ -2,7 +2,8 @@
 # file, line and key). SI units; angles in degrees (keys ending in _deg). Keys:
 #   name               required, non-empty string
 #   clock              required, lockstep (advance when every agent answered) | realtime
-#   sensing            detections (default) | camera (accepted, not implemented yet)
+#   sensing            detections (default): the sim reports what each robot sees, ready-made |
+#                      camera: the sim renders each robot's camera image and the agent perceives
 #   control_period_s   one tick: sensing out, command in (default 0.1, range [0.001, 10])
 #   physics_substeps   Box2D steps per tick (default 10, [1, 1000])
 #   episodes           how many episodes to run (default 1, >= 1)
@@ -34,7 +35,7 @@
 
 name: test2_realtime
 clock: realtime
-sensing: detections
+sensing: camera
 control_period_s: 0.1
 physics_substeps: 10
 episodes: 1

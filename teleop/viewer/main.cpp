@@ -28,6 +28,7 @@
 
 #include "tacit/config.hpp"
 #include "tacit/contract/dds.hpp"
+#include "tacit/viewer/camera_view.hpp"
 #include "tacit/viewer/recording.hpp"
 #include "tacit/viewer/render.hpp"
 
@@ -236,6 +237,75 @@ struct Options {
   bool headless = false;
   bool exit_on_finish = false;
   std::string log_level = "info";
+  std::string camera;  // a robot id: show its camera image with its detections
+  std::string colour_table = perception::ColourTable::shipped();
+};
+
+// --camera <id>: the robot's camera image (sensing: camera) with what perception makes of
+// it, in a second window and as camera_<id>_*.png snapshots every --snapshot-every-s.
+class CameraPanel {
+ public:
+  CameraPanel(const Options& o, bool window)
+      : robot_(o.camera),
+        window_name_("tacit-viewer camera " + o.camera),
+        snapshots_(o.snapshots),
+        schedule_(o.snapshot_every_s),
+        window_(window),
+        detector_(FieldModel::standard(), CameraModel::ers7(),
+                  perception::ColourTable::load_file(o.colour_table)) {}
+
+  void attach(contract::Participant& participant, contract::DataWaiter& waiter) {
+    reader_ = participant.reader(topics::kSensing, robot_);
+    waiter.attach(*reader_);
+    if (window_) cv::namedWindow(window_name_, cv::WINDOW_AUTOSIZE);
+  }
+
+  void poll() {
+    std::optional<msg::RobotSensing> newest;
+    reader_->take([&](const msg::RobotSensing& s) {
+      if (s.robot_id() == robot_ && s.image().width() > 0) newest = s;
+    });
+    if (!newest) return;
+    const auto& im = newest->image();
+    const cv::Mat bgr(im.height(), im.width(), CV_8UC3,
+                      const_cast<std::uint8_t*>(im.data().data()));
+    detector_.detect(bgr, newest->head_pan(), detections_);
+    if (newest->episode() != episode_) {
+      episode_ = newest->episode();
+      episode_start_s_ = newest->stamp();
+    }
+    const double t = newest->stamp() - episode_start_s_;
+    char header[128];
+    std::snprintf(header, sizeof header, "%s camera  episode %s  t %.1f s  pan %.0f deg  %zu seen",
+                  robot_.c_str(),
+                  episode_ == kWarmUpEpisode ? "warm-up" : std::to_string(episode_).c_str(), t,
+                  newest->head_pan() * 180.0 / kPi, detections_.sightings.size());
+    viewer::draw_camera_view(bgr, detections_, field_, header, frame_);
+    if (window_) cv::imshow(window_name_, frame_);
+    if (!snapshots_.empty() && episode_ != kWarmUpEpisode && schedule_.due(episode_, t)) {
+      const fs::path path =
+          fs::path(snapshots_) / ("camera_" + robot_ + "_" + viewer::snapshot_name(episode_, t));
+      if (auto err = viewer::write_png(path, frame_)) {
+        spdlog::error("camera snapshot: {}", *err);
+      } else {
+        ++written_;
+      }
+    }
+  }
+  int snapshots() const { return written_; }
+
+ private:
+  std::string robot_, window_name_, snapshots_;
+  viewer::SnapshotSchedule schedule_;
+  bool window_;
+  FieldModel field_ = FieldModel::standard();
+  perception::Detector detector_;
+  perception::Detections detections_;
+  std::unique_ptr<contract::Reader<msg::RobotSensing>> reader_;
+  std::uint32_t episode_ = kWarmUpEpisode;
+  double episode_start_s_ = 0;
+  cv::Mat frame_;
+  int written_ = 0;
 };
 
 // Renders and writes the video and PNG frames on a thread of its own, in the order the
@@ -379,6 +449,11 @@ class ViewerApp {
     waiter.attach(*game_in);
     OutputWorker outputs(renderer_, recorder_, options_.snapshots);
     outputs_ = &outputs;
+    std::optional<CameraPanel> camera;
+    if (!options_.camera.empty()) {
+      camera.emplace(options_, window_);
+      camera->attach(participant, waiter);
+    }
 
     bool finished = false;
     bool game_seen = false;  // a game state writer (the sim) has been matched
@@ -396,6 +471,7 @@ class ViewerApp {
         flush_truth();
         pending_truth_ = t;
       });
+      if (camera) camera->poll();
       game_in->take([&](const msg::GameState& g) {
         flush_truth();  // the referee speaks after the episode's last tick
         spdlog::debug("game state: episode {} phase {} '{}'", g.episode(), phase_name(g.phase()),
@@ -442,9 +518,10 @@ class ViewerApp {
     outputs_ = nullptr;
     recorder_.close();
     spdlog::info(
-        "viewer: {} video frame(s), {} snapshot(s), {} frame(s) dropped behind, {} "
-        "invalid sample(s)",
-        recorder_.frames_written(), outputs.snapshots(), outputs.dropped(),
+        "viewer: {} video frame(s), {} snapshot(s), {} camera snapshot(s), {} frame(s) dropped "
+        "behind, {} invalid sample(s)",
+        recorder_.frames_written(), outputs.snapshots(), camera ? camera->snapshots() : 0,
+        outputs.dropped(),
         truth_in->rejected() + pose_in->rejected() + status_in->rejected() + game_in->rejected() +
             particles_in->rejected());
   }
@@ -536,6 +613,9 @@ int main(int argc, char** argv) {
   app.add_flag("--headless", o.headless, "no window, even if DISPLAY is set");
   app.add_flag("--exit-on-finish", o.exit_on_finish,
                "leave when the game state says the game is finished");
+  app.add_option("--camera", o.camera,
+                 "also show this robot's camera image with its detections (sensing: camera)");
+  app.add_option("--colour-table", o.colour_table, "colour table YAML for --camera");
   app.add_option("--log-level", o.log_level, "trace, debug, info, warn, error")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
   try {
@@ -545,6 +625,18 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     fmt::print(stderr, "tacit-viewer: {} (see --help)\n", e.what());
     return tacit::kExitBadInput;
+  }
+  if (!o.camera.empty() && !tacit::contract::valid_robot_id(o.camera)) {
+    fmt::print(stderr, "tacit-viewer: --camera '{}': must match [a-z0-9_]{{1,16}}\n", o.camera);
+    return tacit::kExitBadInput;
+  }
+  if (!o.camera.empty()) {
+    try {
+      tacit::perception::ColourTable::load_file(o.colour_table);  // bad input: before anything
+    } catch (const tacit::ConfigError& e) {
+      fmt::print(stderr, "tacit-viewer: {}\n", e.what());
+      return tacit::kExitBadInput;
+    }
   }
   spdlog::set_level(spdlog::level::from_str(o.log_level));
   spdlog::set_pattern("[%H:%M:%S.%e] [viewer] [%l] %v");
@@ -569,6 +661,9 @@ int main(int argc, char** argv) {
                  o.snapshots.empty() ? "" : ", snapshots in " + o.snapshots);
     viewer.run(participant);
     return 0;
+  } catch (const tacit::ConfigError& e) {
+    fmt::print(stderr, "tacit-viewer: {}\n", e.what());
+    return tacit::kExitBadInput;
   } catch (const std::exception& e) {
     fmt::print(stderr, "tacit-viewer: {}\n", e.what());
     return 1;

@@ -83,6 +83,34 @@ TEST_F(ContractTest, SensingRoundTrips) {
   EXPECT_EQ(*got, s);
 }
 
+// A camera frame (208 x 160 bgr8, about 100 kB) in the sensing sample arrives whole.
+TEST_F(ContractTest, SensingWithACameraImageRoundTripsAndIsChecked) {
+  msg::RobotSensing s;
+  s.robot_id("r1");
+  s.tick(7);
+  s.image().width(208);
+  s.image().height(160);
+  s.image().encoding(msg::IMAGE_ENCODING_BGR8);
+  s.image().data().resize(208 * 160 * 3);
+  for (std::size_t i = 0; i < s.image().data().size(); ++i) {
+    s.image().data()[i] = static_cast<std::uint8_t>(i * 31);
+  }
+  EXPECT_TRUE(is_valid(s));
+  const auto got = round_trip(topics::kSensing, s);
+  ASSERT_TRUE(got);
+  EXPECT_EQ(*got, s);
+
+  msg::RobotSensing bad = s;
+  bad.image().data().pop_back();  // not width * height * 3
+  EXPECT_FALSE(is_valid(bad));
+  bad = s;
+  bad.image().encoding("yuv422");
+  EXPECT_FALSE(is_valid(bad));
+  bad = s;
+  bad.image().width(0);  // no image, but data
+  EXPECT_FALSE(is_valid(bad));
+}
+
 TEST_F(ContractTest, PoseCommandTeleopStatusRoundTrip) {
   msg::PoseEstimate p;
   p.robot_id("r2");

@@ -33,8 +33,9 @@ void BM_camera_render_detect(benchmark::State& state) {
     robot.step();
     frames.push_back({robot.pose(), robot.head_pan()});
   }
-  const std::vector<camera::SceneRobot> others = {
-      {{0.5, 0.3, 1.0}, Team::kBlue}, {{-0.4, -0.2, 0.0}, Team::kYellow}, {{0.2, -0.5, 2.0}, Team::kYellow}};
+  const std::vector<camera::SceneRobot> others = {{{0.5, 0.3, 1.0}, Team::kBlue},
+                                                  {{-0.4, -0.2, 0.0}, Team::kYellow},
+                                                  {{0.2, -0.5, 2.0}, Team::kYellow}};
   cv::Mat image;
   Detections d;
   std::size_t next = 0, seen = 0;

@@ -20,8 +20,11 @@ constexpr double kConverged_m = 0.10;
 constexpr double kDeg = kPi / 180.0;
 
 struct CameraRun {
-  explicit CameraRun(std::uint64_t seed) : field(FieldModel::standard()), robot(field, config(seed)),
-                                     pf(field, params(seed)), eye(field) {
+  explicit CameraRun(std::uint64_t seed)
+      : field(FieldModel::standard()),
+        robot(field, config(seed)),
+        pf(field, params(seed)),
+        eye(field) {
     pf.reset_uniform();
   }
   static SimRobotConfig config(std::uint64_t seed) {
@@ -62,7 +65,8 @@ TEST_P(CameraLocalisation, ConvergesAndRecoversFromAKidnap) {
     const double err = position_error(e.pose, run.robot.pose());
     if (err >= kConverged_m) converged_from = k + 1;
     if (k > 50) {
-      worst_heading = std::max(worst_heading, localization::sim::heading_error(e.pose, run.robot.pose()));
+      worst_heading =
+          std::max(worst_heading, localization::sim::heading_error(e.pose, run.robot.pose()));
     }
   }
   EXPECT_GT(run.seen, 75u) << "the camera saw too few landmarks to mean anything";  // ~0.7 a frame

@@ -141,8 +141,8 @@ TEST(Detector, FindsLandmarksWithMotionBlur) {
 TEST(Detector, ReportsNoLandmarkWhenNoneIsInView) {
   Rig rig;
   // Towards the +y wall from near it, between the beacons; and the -y corner from close by.
-  for (const Pose2 pose : {Pose2{0.0, 0.5, kPi / 2}, Pose2{0.0, -0.5, -kPi / 2},
-                           Pose2{0.85, 0.6, 0.3}}) {
+  for (const Pose2 pose :
+       {Pose2{0.0, 0.5, kPi / 2}, Pose2{0.0, -0.5, -kPi / 2}, Pose2{0.85, 0.6, 0.3}}) {
     for (const Landmark& lm : rig.field.landmarks) ASSERT_FALSE(rig.partly_in_view(pose, 0, lm));
     const Detections d = rig.look(pose, 0.0);
     EXPECT_TRUE(d.landmarks.empty()) << d.landmarks.size() << " landmark(s), first id "
@@ -186,8 +186,9 @@ TEST(Detector, FindsRobotsWithTheirTeamAndTakesNoJerseyForAGoal) {
                 kBearingTolerance_rad);
       EXPECT_LE(std::abs(d.objects[0].range_m - truth.range), kRangeTolerance * truth.range);
       for (const auto& l : d.landmarks) {
-        EXPECT_EQ(rig.field.landmarks[static_cast<std::size_t>(l.landmark_id)].name.rfind("goal", 0),
-                  std::string::npos);
+        EXPECT_EQ(
+            rig.field.landmarks[static_cast<std::size_t>(l.landmark_id)].name.rfind("goal", 0),
+            std::string::npos);
       }
     }
   }

@@ -93,6 +93,8 @@ TEST(ViewerProcess, BadFlagsAreOneClearLineAndExitTwo) {
       {"--snapshot-every-s", "0"},
       {"--log-level", "loud"},
       {"--headless", "--record", "/nonexistent/tacit/out.mp4"},
+      {"--camera", "R1!"},
+      {"--camera", "r1", "--colour-table", "/nonexistent/colours.yaml"},
   };
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const std::string log = "bad" + std::to_string(i) + ".log";
@@ -136,6 +138,41 @@ TEST(ViewerProcess, HeadlessSnapshotsOfASmokeGameAndExitOnFinish) {
   EXPECT_GT(count_frames(video), 0) << "the video was not finished\n" << run.log();
   // The agents send their particle clouds while a viewer listens.
   EXPECT_NE(run.log().find("particle cloud from r1"), std::string::npos) << run.log();
+}
+
+// Camera sensing end to end (test2.yaml: the sim renders each robot's camera, the agents
+// perceive): the agents localise from the images, and the viewer's --camera panel writes
+// snapshots of r1's image with its detections.
+TEST(ViewerProcess, CameraPanelBesideACameraSensingGame) {
+  ViewerRun run;
+  const fs::path snaps = run.dir / "snapshots";
+  auto viewer = run.viewer({"--headless", "--camera", "r1", "--snapshots", snaps.string(),
+                            "--snapshot-every-s", "2", "--exit-on-finish"});
+  ASSERT_TRUE(run.wait_ready(*viewer)) << run.log();
+  const fs::path report = run.dir / "report.json";
+  ChildProcess launch(
+      {deploy_dir() + "/tacit", "launch", deploy_dir() + "/scenarios/test2.yaml", "--episodes", "1",
+       "--seed", "3", "--score-localisation", "--report", report.string()},
+      run.env(), (run.dir / "launch.log").string());
+  const auto launched = launch.wait_for(180s);
+  ASSERT_TRUE(launched) << run.log("launch.log");
+  ASSERT_EQ(*launched, 0) << run.log("launch.log");
+  const auto code = viewer->wait_for(15s);
+  ASSERT_TRUE(code) << run.log();
+  EXPECT_EQ(*code, 0) << run.log();
+
+  const std::string json = read_file(report.string());
+  const double error_cm = std::stod(json.substr(json.find("\"pose_error_cm_mean\": ") + 22));
+  EXPECT_GT(error_cm, 0.0) << json;
+  EXPECT_LT(error_cm, 30.0) << "the agents do not localise from their camera images";
+
+  std::vector<fs::path> camera_pngs;
+  for (const auto& p : pngs(snaps)) {
+    if (p.filename().string().rfind("camera_r1_ep000_t", 0) == 0) camera_pngs.push_back(p);
+  }
+  ASSERT_GE(camera_pngs.size(), 2u) << run.log();
+  const cv::Mat png = cv::imread(camera_pngs.front().string());
+  EXPECT_EQ(png.size(), cv::Size(624, 504));
 }
 
 // Ctrl-C in the middle of a real-time game: the viewer leaves with 0 and its video is

@@ -90,9 +90,9 @@ void ColourTable::build_lut() {
   for (int b = 0; b < 64; ++b) {
     for (int g = 0; g < 64; ++g) {
       for (int r = 0; r < 64; ++r) {
-        p[(b << 12) | (g << 6) | r] = cv::Vec3b(static_cast<std::uint8_t>(4 * b + 2),
-                                                static_cast<std::uint8_t>(4 * g + 2),
-                                                static_cast<std::uint8_t>(4 * r + 2));
+        p[(b << 12) | (g << 6) | r] =
+            cv::Vec3b(static_cast<std::uint8_t>(4 * b + 2), static_cast<std::uint8_t>(4 * g + 2),
+                      static_cast<std::uint8_t>(4 * r + 2));
       }
     }
   }

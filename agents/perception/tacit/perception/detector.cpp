@@ -28,17 +28,11 @@ Detector::Detector(const FieldModel& field, const CameraModel& camera, const Col
     table_.require(lm.top_colour, lm.name);
     table_.require(lm.bottom_colour, lm.name);
   }
-  classes_ = {robot_, orange_, pink_, yellow_, blue_};
-  components_.resize(classes_.size());
+  for (int c : {robot_, orange_, pink_, yellow_, blue_})
+    wanted_[static_cast<std::size_t>(c + 1)] = true;
+  runs_.reserve(4096);
   blobs_.reserve(64);
   bottom_.resize(static_cast<std::size_t>(camera_.width_px));
-}
-
-int Detector::slot(int cls) const {
-  for (std::size_t i = 0; i < classes_.size(); ++i) {
-    if (classes_[i] == cls) return static_cast<int>(i);
-  }
-  return -1;
 }
 
 void Detector::detect(const cv::Mat& bgr, double head_pan_rad, Detections& out) {
@@ -55,23 +49,79 @@ void Detector::detect(const cv::Mat& bgr, double head_pan_rad, Detections& out) 
   find_ball(head_pan_rad, out);
 }
 
+// Connected blobs of the classes that matter, in one pass over the segmented image: runs of
+// one class in a row, joined (8-connected) to the runs of the same class in the row above
+// by union-find; then each blob's area, bounding box and centroid.
 void Detector::find_blobs() {
-  blobs_.clear();
-  for (std::size_t s = 0; s < classes_.size(); ++s) {
-    cv::compare(labels_, classes_[s] + 1, mask_, cv::CMP_EQ);
-    const int n =
-        cv::connectedComponentsWithStats(mask_, components_[s], stats_, centroids_, 8, CV_32S);
-    for (int k = 1; k < n; ++k) {
-      Blob b;
-      b.cls = classes_[s];
-      b.label = k;
-      b.box = cv::Rect(stats_.at<int>(k, cv::CC_STAT_LEFT), stats_.at<int>(k, cv::CC_STAT_TOP),
-                       stats_.at<int>(k, cv::CC_STAT_WIDTH), stats_.at<int>(k, cv::CC_STAT_HEIGHT));
-      b.area = stats_.at<int>(k, cv::CC_STAT_AREA);
-      b.cu = centroids_.at<double>(k, 0) + 0.5;
-      b.cv = centroids_.at<double>(k, 1) + 0.5;
-      if (b.area >= 2) blobs_.push_back(b);
+  runs_.clear();
+  const int w = labels_.cols, h = labels_.rows;
+  auto find = [&](int i) {
+    while (runs_[static_cast<std::size_t>(i)].parent != i) {
+      auto& r = runs_[static_cast<std::size_t>(i)];
+      r.parent = runs_[static_cast<std::size_t>(r.parent)].parent;
+      i = r.parent;
     }
+    return i;
+  };
+  int previous_begin = 0, previous_end = 0;
+  for (int v = 0; v < h; ++v) {
+    const auto* row = labels_.ptr<std::uint8_t>(v);
+    const int begin = static_cast<int>(runs_.size());
+    int j = previous_begin;
+    for (int u = 0; u < w;) {
+      const std::uint8_t l = row[u];
+      if (!wanted_[l]) {
+        ++u;
+        continue;
+      }
+      int e = u + 1;
+      while (e < w && row[e] == l) ++e;
+      const int id = static_cast<int>(runs_.size());
+      runs_.push_back({v, u, e - 1, l, id});
+      // Runs above that touch this one (diagonals included).
+      while (j < previous_end && runs_[static_cast<std::size_t>(j)].u1 < u - 1) ++j;
+      for (int k = j; k < previous_end && runs_[static_cast<std::size_t>(k)].u0 <= e; ++k) {
+        if (runs_[static_cast<std::size_t>(k)].label != l) continue;
+        const int a = find(k), b = find(id);
+        if (a != b) runs_[static_cast<std::size_t>(std::max(a, b))].parent = std::min(a, b);
+      }
+      u = e;
+    }
+    previous_begin = begin;
+    previous_end = static_cast<int>(runs_.size());
+  }
+  blobs_.clear();
+  blob_of_root_.assign(runs_.size(), -1);
+  std::vector<double>& sums = sums_;
+  sums.clear();
+  for (std::size_t i = 0; i < runs_.size(); ++i) {
+    Run& r = runs_[i];
+    const int root = find(static_cast<int>(i));
+    int& b = blob_of_root_[static_cast<std::size_t>(root)];
+    if (b < 0) {
+      b = static_cast<int>(blobs_.size());
+      Blob blob;
+      blob.cls = r.label - 1;
+      blob.label = b;
+      blob.box = cv::Rect(r.u0, r.v, 0, 0);
+      blobs_.push_back(blob);
+      sums.push_back(0);
+      sums.push_back(0);
+    }
+    r.blob = b;
+    Blob& blob = blobs_[static_cast<std::size_t>(b)];
+    const int len = r.u1 - r.u0 + 1;
+    blob.area += len;
+    sums[2 * static_cast<std::size_t>(b)] += len * (0.5 * (r.u0 + r.u1) + 0.5);
+    sums[2 * static_cast<std::size_t>(b) + 1] += len * (r.v + 0.5);
+    const int x0 = std::min(blob.box.x, r.u0), y0 = std::min(blob.box.y, r.v);
+    const int x1 = std::max(blob.box.x + blob.box.width, r.u1 + 1);
+    const int y1 = std::max(blob.box.y + blob.box.height, r.v + 1);
+    blob.box = cv::Rect(x0, y0, x1 - x0, y1 - y0);
+  }
+  for (std::size_t b = 0; b < blobs_.size(); ++b) {
+    blobs_[b].cu = sums[2 * b] / blobs_[b].area;
+    blobs_[b].cv = sums[2 * b + 1] / blobs_[b].area;
   }
 }
 
@@ -112,8 +162,9 @@ void Detector::find_robots(double pan, Detections& out) {
       }
     }
     if (yellow == 0 && blue == 0) continue;  // whose is it? (jersey hidden)
-    const double r = panel_range(body.cu, body.box.y, body.box.y + body.box.height,
-                                 Appearance::robot_body_top_m - h, Appearance::robot_body_bottom_m - h);
+    const double r =
+        panel_range(body.cu, body.box.y, body.box.y + body.box.height,
+                    Appearance::robot_body_top_m - h, Appearance::robot_body_bottom_m - h);
     if (!in_range(r)) continue;
     const Team team = blue > yellow ? Team::kBlue : Team::kYellow;
     const double bearing = wrap_angle(camera_.azimuth(body.cu, body.cv) + pan);
@@ -137,7 +188,8 @@ void Detector::find_beacons(double pan, Detections& out) {
       const int o = overlap(p.box, c.box);
       if (o < std::min(p.box.width, c.box.width) / 2 || o <= best_overlap) continue;
       const bool above = c.cv < p.cv;
-      const int gap = above ? p.box.y - (c.box.y + c.box.height) : c.box.y - (p.box.y + p.box.height);
+      const int gap =
+          above ? p.box.y - (c.box.y + c.box.height) : c.box.y - (p.box.y + p.box.height);
       if (gap < -2 || gap > params_.max_stack_gap_px) continue;
       best = &c;
       best_overlap = o;
@@ -188,18 +240,11 @@ void Detector::find_goals(double pan, Detections& out) {
     goal->used = true;
     const cv::Rect& box = goal->box;
     if (box.x == 0 || box.x + box.width == labels_.cols) continue;  // a post is out of view
-    const cv::Mat& comp = components_[static_cast<std::size_t>(slot(cls))];
-    // The posts stand on the carpet nearer than anything else of the goal in their
-    // direction: they are the lowest points (in the image) of the blob's bottom profile, with
-    // the goal's back, farther, between them. (Over a side wall the camera may see the back
-    // wall beyond a post, so the blob's extreme columns need not be posts.)
     int* bottom = bottom_.data();
     for (int u = box.x; u < box.x + box.width; ++u) bottom[u] = -1;
-    for (int v = box.y; v < box.y + box.height; ++v) {
-      const int* row = comp.ptr<int>(v);
-      for (int u = box.x; u < box.x + box.width; ++u) {
-        if (row[u] == goal->label) bottom[u] = v;
-      }
+    for (const Run& r : runs_) {
+      if (r.blob != goal->label) continue;
+      for (int u = r.u0; u <= r.u1; ++u) bottom[u] = std::max(bottom[u], r.v);
     }
     int u1 = box.x;
     for (int u = box.x; u < box.x + box.width; ++u) {

@@ -7,6 +7,7 @@
 // from its apparent size or where it meets the carpet, with the camera model (camera_model.hpp)
 // and the sizes the field is built with. DDS-free.
 
+#include <array>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -66,7 +67,7 @@ class Detector {
  private:
   struct Blob {
     int cls = 0;    // colour class index
-    int label = 0;  // in that class's component image
+    int label = 0;  // its index
     cv::Rect box;
     int area = 0;
     double cu = 0, cv = 0;  // centroid, pixel coordinates (pixel centres at +0.5)
@@ -81,16 +82,23 @@ class Detector {
   // appear at rows v_top/v_bottom of column u (either may be cut off by the image border).
   double panel_range(double u, int v_top, int v_bottom, double z_top, double z_bottom) const;
   bool in_range(double r) const { return r >= params_.min_range_m && r <= params_.max_range_m; }
-  int slot(int cls) const;
 
   FieldModel field_;
   CameraModel camera_;
   ColourTable table_;
   DetectorParams params_;
   int robot_ = 0, orange_ = 0, pink_ = 0, yellow_ = 0, blue_ = 0;
-  std::vector<int> classes_;          // the classes blobs are found for
-  std::vector<cv::Mat> components_;   // per such class: its connected components
-  cv::Mat labels_, mask_, stats_, centroids_;
+  struct Run {  // pixels [u0, u1] of row v, all of one label
+    int v, u0, u1;
+    std::uint8_t label;
+    int parent;  // union-find
+    int blob = -1;
+  };
+  std::array<bool, 256> wanted_{};  // the labels blobs are found for
+  cv::Mat labels_;
+  std::vector<Run> runs_;
+  std::vector<int> blob_of_root_;
+  std::vector<double> sums_;
   std::vector<Blob> blobs_;
   std::vector<int> bottom_;  // per column: a goal blob's lowest row
 };

@@ -139,8 +139,7 @@ void CameraRenderer::draw_polygon(const Polygon& poly, const Pose2& cam, cv::Mat
     const auto uv = camera_.project(h);
     if (!uv) return;
     const double r = camera_.fx() * Appearance::ball_radius_m / d;
-    if (uv->x < -r || uv->x > camera_.width_px + r || uv->y < -r ||
-        uv->y > camera_.height_px + r) {
+    if (uv->x < -r || uv->x > camera_.width_px + r || uv->y < -r || uv->y > camera_.height_px + r) {
       return;
     }
     const double scale = 1 << kShift;
@@ -152,7 +151,8 @@ void CameraRenderer::draw_polygon(const Polygon& poly, const Pose2& cam, cv::Mat
   // Sutherland-Hodgman against the near plane, then project.
   std::array<Vec3, 8> in{}, clipped{};
   int n = 0;
-  for (int k = 0; k < poly.count; ++k) in[static_cast<std::size_t>(k)] = to_head(poly.corners[static_cast<std::size_t>(k)]);
+  for (int k = 0; k < poly.count; ++k)
+    in[static_cast<std::size_t>(k)] = to_head(poly.corners[static_cast<std::size_t>(k)]);
   for (int k = 0; k < poly.count; ++k) {
     const Vec3& a = in[static_cast<std::size_t>(k)];
     const Vec3& b = in[static_cast<std::size_t>((k + 1) % poly.count)];
@@ -189,12 +189,15 @@ void CameraRenderer::draw_polygon(const Polygon& poly, const Pose2& cam, cv::Mat
 void CameraRenderer::render(const CameraScene& scene, cv::Mat& out) {
   const int w = camera_.width_px, h = camera_.height_px;
   out.create(h, w, CV_8UC3);
-  const Pose2 cam{scene.viewer.x, scene.viewer.y, wrap_angle(scene.viewer.theta + scene.head_pan_rad)};
+  const Pose2 cam{scene.viewer.x, scene.viewer.y,
+                  wrap_angle(scene.viewer.theta + scene.head_pan_rad)};
   const Vec2 eye = cam.position();
 
   // The carpet, through the ground plane.
-  const float c = static_cast<float>(std::cos(cam.theta)), s = static_cast<float>(std::sin(cam.theta));
-  const float ex = static_cast<float>(eye.x - texture_x0_m_), ey = static_cast<float>(eye.y - texture_y0_m_);
+  const float c = static_cast<float>(std::cos(cam.theta)),
+              s = static_cast<float>(std::sin(cam.theta));
+  const float ex = static_cast<float>(eye.x - texture_x0_m_),
+              ey = static_cast<float>(eye.y - texture_y0_m_);
   const float inv = static_cast<float>(1.0 / texture_res_m_);
   const int tc = texture_.cols, tr = texture_.rows;
   const cv::Vec3b bg = palette_.background, carpet = palette_.carpet;
@@ -216,7 +219,8 @@ void CameraRenderer::render(const CameraScene& scene, cv::Mat& out) {
   // Everything standing on it, far to near.
   polygons_.clear();
   for (Polygon p : walls_) {
-    const Vec2 mid{0.5 * (p.corners[0].x + p.corners[1].x), 0.5 * (p.corners[0].y + p.corners[1].y)};
+    const Vec2 mid{0.5 * (p.corners[0].x + p.corners[1].x),
+                   0.5 * (p.corners[0].y + p.corners[1].y)};
     p.distance = (mid - eye).norm();
     polygons_.push_back(p);
   }
@@ -249,9 +253,10 @@ void CameraRenderer::render(const CameraScene& scene, cv::Mat& out) {
     }
   }
   for (const SceneRobot& r : scene.others) {
-    add_panel(r.pose.position(), Appearance::robot_half_width_m, Appearance::robot_body_bottom_m, Appearance::robot_body_top_m,
-              palette_.robot_body, eye);
-    add_panel(r.pose.position(), Appearance::robot_half_width_m, Appearance::robot_body_top_m, Appearance::robot_jersey_top_m,
+    add_panel(r.pose.position(), Appearance::robot_half_width_m, Appearance::robot_body_bottom_m,
+              Appearance::robot_body_top_m, palette_.robot_body, eye);
+    add_panel(r.pose.position(), Appearance::robot_half_width_m, Appearance::robot_body_top_m,
+              Appearance::robot_jersey_top_m,
               r.team == Team::kBlue ? palette_.blue : palette_.yellow, eye);
   }
   if (scene.ball) {

@@ -40,7 +40,7 @@ struct Palette {
 };
 
 struct CameraNoise {
-  double pixel_sigma = 3.0;  // grey levels, per channel (0: none)
+  double pixel_sigma = 3.0;   // grey levels, per channel (0: none)
   double exposure_s = 0.004;  // motion blur: the image smears by turn rate * exposure (0: none)
 };
 
@@ -50,9 +50,9 @@ struct SceneRobot {
 };
 
 struct CameraScene {
-  Pose2 viewer;                       // the robot that looks (field frame)
-  double head_pan_rad = 0;            // camera direction relative to its body
-  double yaw_rate_radps = 0;          // the camera's turn rate (body + head), for the blur
+  Pose2 viewer;                        // the robot that looks (field frame)
+  double head_pan_rad = 0;             // camera direction relative to its body
+  double yaw_rate_radps = 0;           // the camera's turn rate (body + head), for the blur
   std::span<const SceneRobot> others;  // every other robot
   std::optional<Vec2> ball;
   std::uint64_t frame_seed = 0;  // noise for this frame
@@ -79,8 +79,7 @@ class CameraRenderer {
   void build_texture();
   void add_static_geometry();
   void draw_polygon(const Polygon& p, const Pose2& cam, cv::Mat& out);
-  void add_panel(Vec2 centre, double half_width, double z0, double z1, cv::Vec3b colour,
-                 Vec2 eye);
+  void add_panel(Vec2 centre, double half_width, double z0, double z1, cv::Vec3b colour, Vec2 eye);
 
   FieldModel field_;
   CameraModel camera_;
