@@ -20,10 +20,21 @@ for bench in "$OUT"/bin/bench_*; do
 done
 
 # Whole-system figures: the lockstep sim with one agent process per robot over DDS.
+# test2.yaml has camera sensing (the sim renders, the agents perceive); test2_detections.yaml
+# the same game on ready-made detections (the fast option).
 echo "== lockstep run: sim + 3 agent processes"
 export TACIT_DOMAIN_ID=${TACIT_DOMAIN_ID:-231}
 "$ROOT/deploy/tacit" launch "$ROOT/deploy/scenarios/test2.yaml" --episodes 10 --seed 1 \
   --report "$RAW/lockstep_run.json" --log-level warn
+"$ROOT/deploy/tacit" launch "$ROOT/deploy/scenarios/test2_detections.yaml" --episodes 10 \
+  --seed 1 --report "$RAW/lockstep_detections.json" --log-level warn
+python3 - "$RAW/lockstep_detections.json" >>"$FIGURES.tmp" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+print(json.dumps({"name": "sim.detections.lockstep_realtime_factor", "value": r["realtime_factor"],
+                  "unit": "x", "source": "test2_detections lockstep, %d episodes, %.0f s simulated in %.1f s"
+                  % (r["episodes"], r["sim_seconds"], r["wall_seconds"])}))
+PY
 # The same episodes again, the sim also scoring the agents' estimates against the truth.
 "$ROOT/deploy/tacit" launch "$ROOT/deploy/scenarios/test2.yaml" --episodes 10 --seed 1 \
   --report "$RAW/lockstep_scored.json" --score-localisation --log-level warn
@@ -31,7 +42,7 @@ python3 - "$RAW/lockstep_run.json" "$RAW/lockstep_scored.json" >>"$FIGURES.tmp" 
 import json, sys
 r = json.load(open(sys.argv[1]))
 print(json.dumps({"name": "sim.lockstep_realtime_factor", "value": r["realtime_factor"],
-                  "unit": "x", "source": "test2 lockstep, %d episodes, %.0f s simulated in %.1f s"
+                  "unit": "x", "source": "test2 (camera sensing) lockstep, %d episodes, %.0f s simulated in %.1f s"
                   % (r["episodes"], r["sim_seconds"], r["wall_seconds"])}))
 # Localisation as the whole system sees it: the agents' shared estimates against the
 # sim's truth, robots interacting (occlusion, pushing) -- harder than the filter bench.

@@ -66,7 +66,8 @@ class SimBridge {
     }
     waiter_.attach(*control_in_);
     if (scenario.sensing == sim::SensingMode::kCamera) {
-      camera_.emplace(FieldModel::standard(), CameraModel::ers7());
+      camera_.emplace(FieldModel::standard(), CameraModel::ers7(),
+                      camera::CameraNoise{scenario.camera.pixel_noise, scenario.camera.exposure_s});
       previous_pan_.resize(scenario.robots.size(), 0.0);
     }
     last_cmd_.resize(scenario.robots.size());

@@ -4,6 +4,9 @@
 #   clock              required, lockstep (advance when every agent answered) | realtime
 #   sensing            detections (default): the sim reports what each robot sees, ready-made |
 #                      camera: the sim renders each robot's camera image and the agent perceives
+#   camera:            optional, sensing: camera only
+#     pixel_noise      grey levels (std dev) of noise on every pixel (default 3, [0, 100])
+#     exposure_s       motion blur: smear by turn rate * exposure (default 0.004, [0, 0.1])
 #   control_period_s   one tick: sensing out, command in (default 0.1, range [0.001, 10])
 #   physics_substeps   Box2D steps per tick (default 10, [1, 1000])
 #   episodes           how many episodes to run (default 1, >= 1)

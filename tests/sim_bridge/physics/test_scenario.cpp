@@ -148,6 +148,14 @@ TEST(Scenario, ShippedRealtimeAndSmokeLoad) {
 TEST(Scenario, CameraSensingIsAccepted) {
   EXPECT_EQ(parse(replace(kGood, "sensing: detections", "sensing: camera")).sensing,
             SensingMode::kCamera);
+  const Scenario s = parse(replace(kGood, "sensing: detections",
+                                   "sensing: camera\ncamera: {pixel_noise: 5, exposure_s: 0}"));
+  EXPECT_DOUBLE_EQ(s.camera.pixel_noise, 5.0);
+  EXPECT_DOUBLE_EQ(s.camera.exposure_s, 0.0);
+  EXPECT_DOUBLE_EQ(parse(kGood).camera.pixel_noise, CameraSensor{}.pixel_noise);
+  expect_error(replace(kGood, "sensing: detections", "camera: {noise: 5}"), "camera.noise");
+  expect_error(replace(kGood, "sensing: detections", "camera: {exposure_s: 1}"),
+               "camera.exposure_s");
 }
 
 TEST(Scenario, EvaluateSectionNamesRobotsOfTheScenario) {

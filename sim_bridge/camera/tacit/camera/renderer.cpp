@@ -200,7 +200,7 @@ void CameraRenderer::render(const CameraScene& scene, cv::Mat& out) {
               ey = static_cast<float>(eye.y - texture_y0_m_);
   const float inv = static_cast<float>(1.0 / texture_res_m_);
   const int tc = texture_.cols, tr = texture_.rows;
-  const cv::Vec3b bg = palette_.background, carpet = palette_.carpet;
+  const cv::Vec3b bg = palette_.background;  // the floor beyond the carpet, and the hall
   for (int v = 0; v < h; ++v) {
     cv::Vec3b* row = out.ptr<cv::Vec3b>(v);
     const float* gx = ground_x_.data() + static_cast<std::ptrdiff_t>(v) * w;
@@ -212,7 +212,7 @@ void CameraRenderer::render(const CameraScene& scene, cv::Mat& out) {
       }
       const int tx = static_cast<int>((ex + c * gx[u] - s * gy[u]) * inv);
       const int ty = static_cast<int>((ey + s * gx[u] + c * gy[u]) * inv);
-      row[u] = (tx >= 0 && ty >= 0 && tx < tc && ty < tr) ? texture_.at<cv::Vec3b>(ty, tx) : carpet;
+      row[u] = (tx >= 0 && ty >= 0 && tx < tc && ty < tr) ? texture_.at<cv::Vec3b>(ty, tx) : bg;
     }
   }
 

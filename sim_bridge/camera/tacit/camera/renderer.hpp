@@ -8,7 +8,7 @@
 // other robots as dark upright panels through their centres with a team-coloured jersey on
 // top. Everything but the carpet is a convex polygon (or the ball's disc) drawn far to near.
 // Optional per-pixel noise and a horizontal motion blur proportional to the camera's turn
-// rate. No exceptions and no allocation per frame once the output image has its size.
+// rate. No exceptions, and no allocation of its own per frame once the image has its size.
 
 #include <array>
 #include <cstdint>

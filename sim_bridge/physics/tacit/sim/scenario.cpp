@@ -162,7 +162,7 @@ Scenario Scenario::load(const std::string& path) {
 Scenario Scenario::from_config(const ConfigNode& root) {
   root.expect_only({"name", "clock", "sensing", "control_period_s", "physics_substeps", "episodes",
                     "episode_timeout_s", "seed", "attacking_team", "command_timeout_s", "ball",
-                    "robots", "objective", "evaluate"});
+                    "robots", "objective", "evaluate", "camera"});
   const FieldModel field = FieldModel::standard();
   Scenario s;
   s.file = root.file();
@@ -186,6 +186,11 @@ Scenario Scenario::from_config(const ConfigNode& root) {
     s.sensing = SensingMode::kCamera;
   } else {
     root.fail("sensing", "must be 'detections' or 'camera', got '" + sensing + "'");
+  }
+  if (auto c = root.maybe_child("camera")) {
+    c->expect_only({"pixel_noise", "exposure_s"});
+    s.camera.pixel_noise = c->number_or("pixel_noise", s.camera.pixel_noise, 0.0, 100.0);
+    s.camera.exposure_s = c->number_or("exposure_s", s.camera.exposure_s, 0.0, 0.1);
   }
 
   s.control_period_s = root.number_or("control_period_s", s.control_period_s, 0.001, 10.0);

@@ -37,6 +37,12 @@ struct RobotNoise {
   double turn_bias_rad_per_m = 0.0;    // systematic bias: a "limping" robot veers
 };
 
+// The synthetic camera's sensor (sensing: camera; sim_bridge/camera).
+struct CameraSensor {
+  double pixel_noise = 3.0;   // grey levels (std dev) added to every channel; 0: none
+  double exposure_s = 0.004;  // motion blur: the image smears by turn rate * exposure; 0: none
+};
+
 struct RobotSpec {
   std::string id;  // "r1"
   Team team = Team::kBlue;
@@ -81,6 +87,7 @@ struct Scenario {
   std::string file;  // where it was loaded from
   ClockMode clock = ClockMode::kLockstep;
   SensingMode sensing = SensingMode::kDetections;
+  CameraSensor camera;
   double control_period_s = 0.1;  // one tick: sensing out, command in
   int physics_substeps = 10;      // Box2D steps per tick
   int episodes = 1;

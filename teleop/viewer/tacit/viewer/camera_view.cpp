@@ -1,5 +1,6 @@
 #include "tacit/viewer/camera_view.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
@@ -39,6 +40,7 @@ void draw_camera_view(const cv::Mat& image, const perception::Detections& detect
     const cv::Rect box(d.box.x * s, d.box.y * s + top, d.box.width * s, d.box.height * s);
     cv::rectangle(out, box, cv::Scalar(0, 0, 0), 3);
     cv::rectangle(out, box, colour, 1);
+    std::replace(what.begin(), what.end(), '_', ' ');  // the Hershey font has no underscore
     char text[96];
     std::snprintf(text, sizeof text, "%s %.0f deg %.2f m", what.c_str(),
                   d.bearing_rad * 180.0 / 3.14159265358979, d.range_m);
