@@ -33,6 +33,15 @@
 #         detection_probability  chance an object in view is reported [0, 1]
 #         speed_scale            systematic bias: executed / commanded speed [0.1, 2]
 #         turn_bias_deg_per_m    systematic bias: yaw per metre walked, + veers left
+#   objective          score (default) | reach_ball | pass_obstacle | reach_sideline
+#   evaluate:          optional; what tacit-eval judges from ground truth besides the outcome
+#     parallel: [{robot, reference, distance_m (0.6), tolerance_m (0.15)}]
+#                      share of time |distance(robot, reference) - distance_m| <= tolerance_m,
+#                      and whether the episode ends so (test 1: R1 ends parallel to R2)
+#     defend: [{robot, tolerance_m (0.15)}]
+#                      the robot ends between the attacker (the ball holder, else the
+#                      opponent nearest its goal) and its own goal: inside the goal-attacker
+#                      segment, within tolerance_m of it; a goal against it is a failure
 #
 # Test 2 of the paper (sec. IV, Fig. 4): two blue attackers vs one yellow defender, the sim
 # handing the agents ready-made detections (the fast option; test2.yaml: camera images).
@@ -67,3 +76,6 @@ robots:
     config: agents/test2_defender.yaml
     start: {x: [0.6, 0.8], y: [-0.2, 0.2], theta_deg: [150, 210]}
     noise: {velocity_fraction: 0.05, odometry_fraction: 0.05, range_fraction: 0.05, bearing_deg: 2, detection_probability: 0.9, speed_scale: 1.0, turn_bias_deg_per_m: 0}
+evaluate:
+  defend:
+    - {robot: r3}
