@@ -632,7 +632,10 @@ int main(int argc, char** argv) {
   }
   if (!o.camera.empty()) {
     try {
-      tacit::perception::ColourTable::load_file(o.colour_table);  // bad input: before anything
+      // Bad input (the table, or a colour the field needs missing from it): before anything.
+      const tacit::perception::Detector check(
+          tacit::FieldModel::standard(), tacit::CameraModel::ers7(),
+          tacit::perception::ColourTable::load_file(o.colour_table));
     } catch (const tacit::ConfigError& e) {
       fmt::print(stderr, "tacit-viewer: {}\n", e.what());
       return tacit::kExitBadInput;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -95,7 +96,9 @@ TEST(ViewerProcess, BadFlagsAreOneClearLineAndExitTwo) {
       {"--headless", "--record", "/nonexistent/tacit/out.mp4"},
       {"--camera", "R1!"},
       {"--camera", "r1", "--colour-table", "/nonexistent/colours.yaml"},
+      {"--camera", "r1", "--colour-table", (run.dir / "no_pink.yaml").string()},
   };
+  std::ofstream(run.dir / "no_pink.yaml") << "classes:\n  - {name: orange}\n";
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const std::string log = "bad" + std::to_string(i) + ".log";
     auto p = run.viewer(cases[i], log);
