@@ -142,9 +142,9 @@ void Detector::find_robots(double pan, Detections& out) {
   for (Blob& body : blobs_) {
     if (body.cls != robot_ || body.area < params_.min_robot_area_px) continue;
     // The jersey: the band right above the body.
-    const cv::Rect band =
-        cv::Rect(body.box.x, body.box.y - body.box.height, body.box.width, body.box.height) &
-        cv::Rect(0, 0, labels_.cols, labels_.rows);
+    const cv::Rect band = cv::Rect(body.box.x, body.box.y - (body.box.height + 1) / 2,
+                                   body.box.width, (body.box.height + 1) / 2) &
+                          cv::Rect(0, 0, labels_.cols, labels_.rows);
     int yellow = 0, blue = 0;
     for (int v = band.y; v < band.y + band.height; ++v) {
       const auto* row = labels_.ptr<std::uint8_t>(v);
@@ -157,8 +157,9 @@ void Detector::find_robots(double pan, Detections& out) {
     for (Blob& b : blobs_) {
       if ((b.cls == yellow_ || b.cls == blue_) && !b.used &&
           overlap(b.box, body.box) >= std::min(b.box.width, body.box.width) / 2 &&
-          std::abs(b.box.y + b.box.height - body.box.y) <= 3) {
-        b.used = true;
+          std::abs(b.box.y + b.box.height - body.box.y) <= 3 &&
+          b.box.width <= body.box.width + body.box.width / 2 + 2) {
+        b.used = true;  // a jersey (wider: it has run into a goal of its colour behind)
       }
     }
     if (yellow == 0 && blue == 0) continue;  // whose is it? (jersey hidden)
