@@ -39,7 +39,7 @@
 # teammate); R2 gets the ball, then the enemy goal; R3 is stopped and works as an obstacle.
 name: test1
 clock: lockstep
-sensing: camera
+sensing: detections
 control_period_s: 0.1
 physics_substeps: 10
 episodes: 1

@@ -39,7 +39,7 @@
 # The gap between test 2's success rate and this one is what coordination buys.
 name: test2_1v1
 clock: lockstep
-sensing: camera
+sensing: detections
 control_period_s: 0.1
 physics_substeps: 10
 episodes: 1
