@@ -93,7 +93,9 @@ TEST(Experiments, Test2TwoLearntAttackersAgainstALearntDefender) {
   // A goal is never also counted as defended.
   for (const auto& row : r.rows) {
     ASSERT_GE(row.size(), 7u);
-    if (row[2] == "goal") EXPECT_EQ(row[6], "0");
+    if (row[2] == "goal") {
+      EXPECT_EQ(row[6], "0");
+    }
   }
   EXPECT_TRUE(processes_with_env(run.domain_entry()).empty()) << "a process outlived the eval";
 }
