@@ -171,7 +171,7 @@ int run(const std::string& robot, Team team, const std::string& config_path,
   waiter.attach(*teleop);
   waiter.attach(*sensing);
   waiter.attach(*game);
-  waiter.attach(*team_poses);
+  waiter.attach_with_liveliness(*team_poses);
   spdlog::info("agent {} ({}) up: controller {}, domain {}, profile {}", robot, team_name(team),
                core.controller_name(), participant.domain_id(), participant.profile());
 
@@ -206,6 +206,12 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       config.expect_trainer ? std::chrono::milliseconds(10000) : std::chrono::milliseconds(200);
   Clock::time_point waiting_for_trainer_since{};
   std::uint64_t training_seq = 0;
+  // Which teammate each pose writer is, so a writer whose liveliness lapses (its process
+  // died, its link is down) takes that teammate out of the world model at once.
+  std::map<contract::dds::InstanceHandle_t, std::string> pose_writers;
+  msg::AgentStatus last_status;
+  // More sensing than this waiting means the agent is behind: the oldest goes.
+  constexpr std::size_t kMaxPending = 8;
 
   while (!contract::shutdown_requested() && !finished) {
     waiter.wait(pending.empty() ? std::chrono::microseconds(200000)
@@ -222,11 +228,27 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       if (!roster_known) spdlog::debug("agent {}: roster of {} players", robot, g.players().size());
       roster_known = true;
     });
-    team_poses->take([&](const msg::PoseEstimate& p) {
+    team_poses->take_with_info([&](const msg::PoseEstimate& p, const contract::dds::SampleInfo& i) {
       if (p.robot_id() != robot && p.team() == static_cast<std::uint8_t>(team)) {
+        pose_writers[i.publication_handle] = p.robot_id();
         mates.add(p);
       }
     });
+    if (contract::dds::LivelinessChangedStatus lv;
+        team_poses->raw()->get_liveliness_changed_status(lv) ==
+            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK &&
+        lv.not_alive_count_change > 0) {
+      if (const auto it = pose_writers.find(lv.last_publication_handle); it != pose_writers.end()) {
+        spdlog::info("agent {}: teammate {} lost (liveliness)", robot, it->second);
+        mates.forget(it->second);
+        core.world().forget_teammate(it->second);
+        pose_writers.erase(it);
+        if (answered_any) {  // tell the team now, not at the next tick
+          last_status.teammates_known(static_cast<std::uint16_t>(core.world().teammates().size()));
+          status_out.write(last_status);
+        }
+      }
+    }
     teleop->take([&](const msg::TeleopCommand& t) {
       if (t.robot_id() != robot) return;
       if (trainer && t.sequence_number() < trainer->sequence_number() &&
@@ -239,7 +261,17 @@ int run(const std::string& robot, Team team, const std::string& config_path,
     sensing->take([&](const msg::RobotSensing& s) {
       if (s.robot_id() != robot) return;
       if (first_sensing_at == Clock::time_point{}) first_sensing_at = Clock::now();
+      // Ticks far behind the last one answered: a new sim bridge (it restarted), not a
+      // late sample; start over as if new.
+      if (answered_any && s.episode() == episode && s.tick() + 5 < last_tick) {
+        spdlog::info("agent {}: sensing restarted at tick {} (was {}): a new sim bridge", robot,
+                     s.tick(), last_tick);
+        answered_any = false;
+        episode = UINT32_MAX;
+        pending.clear();
+      }
       pending.push_back(s);
+      if (pending.size() > kMaxPending) pending.pop_front();
     });
     while (!pending.empty()) {
       const msg::RobotSensing s = pending.front();
@@ -382,6 +414,7 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       if (s.tick() % kParticlesEveryTicks == 0 && particles_out.matched() > 0) {
         particles_out.write(particle_sample(core.filter(), robot, s));
       }
+      last_status = status;
       if (training) {
         training_out.write(
             training_sample(core, s, cmd, trainer->behavior().to_string(), ++training_seq));

@@ -7,6 +7,14 @@
   tacit_localhost (the default): built-in transports off, shared memory plus UDPv4 bound
   to 127.0.0.1 only, metatraffic and initial peers on 127.0.0.1 (like ROS 2's
   localhost-only mode). Nothing is sent on any other interface.
+
+  Several hosts (one machine per robot, deploy/MULTIHOST.md): UDPv4 only, no shared memory,
+  on every interface the host has.
+    tacit_multihost:           clients of a Fast DDS Discovery Server (`fastdds discovery`);
+                               its address comes from TACIT_DISCOVERY_SERVER ("ip:port", or
+                               "ip1:port1;ip2:port2" for several servers, server id = position,
+                               as ROS_DISCOVERY_SERVER), never from this file.
+    tacit_multihost_multicast: simple discovery over multicast, no server (one LAN segment).
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -23,6 +31,10 @@
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>tacit_udp_any</transport_id>
+        <type>UDPv4</type>
       </transport_descriptor>
     </transport_descriptors>
 
@@ -44,6 +56,41 @@
           <initialPeersList>
             <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
           </initialPeersList>
+        </builtin>
+        <participantID>-1</participantID>
+      </rtps>
+    </participant>
+
+    <participant profile_name="tacit_multihost">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>tacit_udp_any</transport_id>
+        </userTransports>
+        <builtin>
+          <discovery_config>
+            <discoveryProtocol>CLIENT</discoveryProtocol>
+            <leaseDuration><sec>3</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+            <clientAnnouncementPeriod><sec>0</sec><nanosec>250000000</nanosec></clientAnnouncementPeriod>
+          </discovery_config>
+        </builtin>
+        <participantID>-1</participantID>
+      </rtps>
+    </participant>
+
+    <participant profile_name="tacit_multihost_multicast">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>tacit_udp_any</transport_id>
+        </userTransports>
+        <builtin>
+          <discovery_config>
+            <discoveryProtocol>SIMPLE</discoveryProtocol>
+            <leaseDuration><sec>3</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
         </builtin>
         <participantID>-1</participantID>
       </rtps>

@@ -7,3 +7,7 @@ add_dependencies(test_training tacit-sim tacit-agent tacit-teleop)
 tacit_add_test(test_experiments SOURCES test_experiments.cpp LIBS tacit_dds TIMEOUT 300
                LABELS integration)
 add_dependencies(test_experiments tacit-sim tacit-agent tacit-eval)
+# Several hosts (network namespaces the test makes; skipped without root), lossy links, faults.
+tacit_add_test(test_multihost SOURCES test_multihost.cpp LIBS tacit_dds tacit_eval_report
+               TIMEOUT 600 LABELS integration)
+add_dependencies(test_multihost tacit-sim tacit-agent tacit-teleop tacit-viewer)

@@ -81,6 +81,7 @@ class ChildProcess {
     const pid_t r = waitpid(pid_, &status, WNOHANG);
     if (r == pid_) {
       exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      killed_by_signal_ = !WIFEXITED(status);
       return false;
     }
     return r == 0;
@@ -95,10 +96,13 @@ class ChildProcess {
     return exit_code_;
   }
   void signal(int sig) { kill(pid_, sig); }
+  // True when it ended by a signal's default action rather than by exiting itself.
+  bool killed_by_signal() const { return killed_by_signal_; }
 
  private:
   pid_t pid_ = -1;
   std::optional<int> exit_code_;
+  bool killed_by_signal_ = false;
 };
 
 // Pids of the processes whose environment contains `entry` ("KEY=value").

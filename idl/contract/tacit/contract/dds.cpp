@@ -1,5 +1,6 @@
 #include "tacit/contract/dds.hpp"
 
+#include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <spdlog/spdlog.h>
 
 #include <csignal>
@@ -59,6 +60,22 @@ Participant::Participant(const ParticipantOptions& options) {
   dds::DomainParticipantQos qos;
   if (factory->get_participant_qos_from_profile(profile_, qos) != ReturnCode::RETCODE_OK) {
     throw DdsError(file + ": no participant profile named '" + profile_ + "'");
+  }
+  // A discovery-server client (tacit_multihost): the servers' addresses come from the
+  // environment, never from the profile, so the same file serves every network.
+  auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  if (discovery.discoveryProtocol == eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT) {
+    const std::string servers = env_or("TACIT_DISCOVERY_SERVER", "");
+    if (servers.empty()) {
+      throw DdsError("profile '" + profile_ +
+                     "' is a discovery-server client: set TACIT_DISCOVERY_SERVER=<ip>:<port>");
+    }
+    discovery.m_DiscoveryServers.clear();
+    if (!eprosima::fastdds::rtps::load_environment_server_info(servers,
+                                                               discovery.m_DiscoveryServers)) {
+      throw DdsError("TACIT_DISCOVERY_SERVER='" + servers +
+                     "': expected <ip>:<port>[;<ip>:<port>...]");
+    }
   }
   qos.name(options.name);
   participant_ = factory->create_participant(static_cast<dds::DomainId_t>(domain_id_), qos);
@@ -120,10 +137,10 @@ DataWaiter::~DataWaiter() {
   g_waiters.erase(this);
 }
 
-void DataWaiter::attach_raw(dds::DataReader* reader) {
+void DataWaiter::attach_raw(dds::DataReader* reader, dds::StatusMask statuses) {
   if (!reader) return;
   auto& cond = reader->get_statuscondition();
-  cond.set_enabled_statuses(dds::StatusMask::data_available());
+  cond.set_enabled_statuses(statuses);
   waitset_.attach_condition(cond);
 }
 
