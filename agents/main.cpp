@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <deque>
 #include <map>
 
@@ -171,7 +172,7 @@ int run(const std::string& robot, Team team, const std::string& config_path,
   waiter.attach(*teleop);
   waiter.attach(*sensing);
   waiter.attach(*game);
-  waiter.attach_with_liveliness(*team_poses);
+  waiter.attach(*team_poses);
   spdlog::info("agent {} ({}) up: controller {}, domain {}, profile {}", robot, team_name(team),
                core.controller_name(), participant.domain_id(), participant.profile());
 
@@ -206,16 +207,28 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       config.expect_trainer ? std::chrono::milliseconds(10000) : std::chrono::milliseconds(200);
   Clock::time_point waiting_for_trainer_since{};
   std::uint64_t training_seq = 0;
-  // Which teammate each pose writer is, so a writer whose liveliness lapses (its process
-  // died, its link is down) takes that teammate out of the world model at once.
-  std::map<contract::dds::InstanceHandle_t, std::string> pose_writers;
+  // A teammate not heard from for the pose liveliness lease (pose_reader in the XML
+  // profiles) while this robot plays on is gone: its process died or its link is down. It
+  // leaves the world model at once and comes back with its next pose. (Fast DDS 2.9 does not
+  // report lapsed writers to these best-effort readers, so the lease is kept here.)
+  const auto& lease_qos = team_poses->raw()->get_qos().liveliness().lease_duration;
+  const auto pose_lease = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::seconds(lease_qos.seconds) + std::chrono::nanoseconds(lease_qos.nanosec));
+  std::map<std::string, Clock::time_point> mate_heard_at;
+  Clock::time_point stepped_at{};
   msg::AgentStatus last_status;
   // More sensing than this waiting means the agent is behind: the oldest goes.
   constexpr std::size_t kMaxPending = 8;
 
   while (!contract::shutdown_requested() && !finished) {
-    waiter.wait(pending.empty() ? std::chrono::microseconds(200000)
-                                : std::chrono::microseconds(2000));
+    auto wait =
+        pending.empty() ? std::chrono::microseconds(200000) : std::chrono::microseconds(2000);
+    for (const auto& [id, at] : mate_heard_at) {  // wake when a teammate's lease ends
+      const auto left = std::chrono::duration_cast<std::chrono::microseconds>(
+          at + pose_lease - Clock::now() + std::chrono::milliseconds(1));
+      wait = std::clamp(left, std::chrono::microseconds(0), wait);
+    }
+    waiter.wait(wait);
     game->take([&](const msg::GameState& g) {
       if (g.phase() == msg::PHASE_FINISHED) finished = true;
       lockstep = g.lockstep();
@@ -228,26 +241,25 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       if (!roster_known) spdlog::debug("agent {}: roster of {} players", robot, g.players().size());
       roster_known = true;
     });
-    team_poses->take_with_info([&](const msg::PoseEstimate& p, const contract::dds::SampleInfo& i) {
+    team_poses->take([&](const msg::PoseEstimate& p) {
       if (p.robot_id() != robot && p.team() == static_cast<std::uint8_t>(team)) {
-        pose_writers[i.publication_handle] = p.robot_id();
+        mate_heard_at[p.robot_id()] = Clock::now();
         mates.add(p);
       }
     });
-    if (contract::dds::LivelinessChangedStatus lv;
-        team_poses->raw()->get_liveliness_changed_status(lv) ==
-            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK &&
-        lv.not_alive_count_change > 0) {
-      if (const auto it = pose_writers.find(lv.last_publication_handle); it != pose_writers.end()) {
-        spdlog::info("agent {}: teammate {} lost (liveliness)", robot, it->second);
-        mates.forget(it->second);
-        core.world().forget_teammate(it->second);
-        pose_writers.erase(it);
-        if (answered_any) {  // tell the team now, not at the next tick
-          last_status.teammates_known(static_cast<std::uint16_t>(core.world().teammates().size()));
-          status_out.write(last_status);
-        }
+    for (auto it = mate_heard_at.begin(); it != mate_heard_at.end();) {
+      const auto now = Clock::now();
+      if (now - it->second <= pose_lease || now - stepped_at > pose_lease) {
+        ++it;
+        continue;
       }
+      spdlog::info("agent {}: teammate {} lost (silent for {} ms)", robot, it->first,
+                   std::chrono::duration_cast<std::chrono::milliseconds>(now - it->second).count());
+      mates.forget(it->first);
+      core.world().forget_teammate(it->first);
+      it = mate_heard_at.erase(it);
+      last_status.teammates_known(static_cast<std::uint16_t>(core.world().teammates().size()));
+      status_out.write(last_status);  // tell the team now, not at the next tick
     }
     teleop->take([&](const msg::TeleopCommand& t) {
       if (t.robot_id() != robot) return;
@@ -415,6 +427,7 @@ int run(const std::string& robot, Team team, const std::string& config_path,
         particles_out.write(particle_sample(core.filter(), robot, s));
       }
       last_status = status;
+      stepped_at = Clock::now();
       if (training) {
         training_out.write(
             training_sample(core, s, cmd, trainer->behavior().to_string(), ++training_seq));

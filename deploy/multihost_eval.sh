@@ -18,7 +18,7 @@ while [ $# -gt 0 ]; do
     *) echo "multihost_eval: unknown argument $1" >&2; exit 2 ;;
   esac
 done
-test_bin="$BUILD/tests/integration/test_multihost"
+test_bin="$BUILD/bin/test_multihost"
 [ -x "$test_bin" ] || { echo "multihost_eval: build first ($test_bin missing)" >&2; exit 2; }
 mkdir -p "$(dirname "$out")"
 : >"$out"

@@ -280,18 +280,17 @@ class NetLab {
   LinkEmulator* emulator() { return emulator_.get(); }
   // Frames the switch sent towards `host` (its veth's tx counter in the switch namespace).
   long long frames_to(const std::string& host) const {
-    const std::string path = "/tmp/" + prefix_ + "count";
-    run_quiet("ip netns exec " + switch_ns() + " cat /sys/class/net/" + port(host) +
-              "/statistics/tx_packets > " + path);
-    FILE* f = std::fopen(path.c_str(), "r");
+    const std::string command = "ip netns exec " + switch_ns() + " cat /sys/class/net/" +
+                                port(host) + "/statistics/tx_packets 2>/dev/null";
+    FILE* f = popen(command.c_str(), "r");
     long long n = -1;
     if (f) {
       if (std::fscanf(f, "%lld", &n) != 1) n = -1;
-      std::fclose(f);
+      pclose(f);
     }
-    std::remove(path.c_str());
     return n;
   }
+
 
  private:
   std::string switch_ns() const { return prefix_ + "sw"; }

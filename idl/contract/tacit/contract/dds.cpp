@@ -137,10 +137,10 @@ DataWaiter::~DataWaiter() {
   g_waiters.erase(this);
 }
 
-void DataWaiter::attach_raw(dds::DataReader* reader, dds::StatusMask statuses) {
+void DataWaiter::attach_raw(dds::DataReader* reader) {
   if (!reader) return;
   auto& cond = reader->get_statuscondition();
-  cond.set_enabled_statuses(statuses);
+  cond.set_enabled_statuses(dds::StatusMask::data_available());
   waitset_.attach_condition(cond);
 }
 

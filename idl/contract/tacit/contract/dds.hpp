@@ -88,22 +88,6 @@ class Reader {
     }
     return n;
   }
-  // Like take(), with each valid sample's SampleInfo: on_sample(const Msg&, const SampleInfo&).
-  template <typename F>
-  int take_with_info(F&& on_sample) {
-    int n = 0;
-    dds::SampleInfo info;
-    while (reader_ && reader_->take_next_sample(&scratch_, &info) == ReturnCode::RETCODE_OK) {
-      if (!info.valid_data) continue;
-      ++n;
-      if (!is_valid(scratch_)) {
-        rejected_.fetch_add(1, std::memory_order_relaxed);
-        continue;
-      }
-      on_sample(static_cast<const Msg&>(scratch_), static_cast<const dds::SampleInfo&>(info));
-    }
-    return n;
-  }
   std::uint64_t rejected() const { return rejected_.load(std::memory_order_relaxed); }
   // Writers this reader has discovered and matched.
   int matched() const {
@@ -179,20 +163,14 @@ class DataWaiter {
   ~DataWaiter();
   template <typename Msg>
   void attach(const Reader<Msg>& reader) {
-    attach_raw(reader.raw(), dds::StatusMask::data_available());
-  }
-  // Also wakes when a writer of this reader loses or regains its liveliness.
-  template <typename Msg>
-  void attach_with_liveliness(const Reader<Msg>& reader) {
-    attach_raw(reader.raw(), dds::StatusMask::data_available()
-                                 << dds::StatusMask::liveliness_changed());
+    attach_raw(reader.raw());
   }
   // Returns true if woken by data or wake(), false on timeout.
   bool wait(std::chrono::microseconds timeout);
   void wake();  // safe from a signal-handling thread
 
  private:
-  void attach_raw(dds::DataReader* reader, dds::StatusMask statuses);
+  void attach_raw(dds::DataReader* reader);
   dds::WaitSet waitset_;
   dds::GuardCondition guard_;
 };
