@@ -161,6 +161,8 @@ int run(const std::string& robot, Team team, const std::string& config_path,
   contract::Participant participant({.name = "tacit_agent_" + robot});
   auto sensing = participant.reader(topics::kSensing, robot);
   auto team_poses = participant.reader(topics::kTeamPose);
+  // Teammates' statuses: a second sign of life beside their poses (see mate_heard_at).
+  auto statuses = participant.reader(topics::kAgentStatus);
   auto game = participant.reader(topics::kGameState);
   auto cmd_out = participant.writer(topics::kCommand, robot);
   auto pose_out = participant.writer(topics::kTeamPose);
@@ -207,10 +209,11 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       config.expect_trainer ? std::chrono::milliseconds(10000) : std::chrono::milliseconds(200);
   Clock::time_point waiting_for_trainer_since{};
   std::uint64_t training_seq = 0;
-  // A teammate not heard from for the pose liveliness lease (pose_reader in the XML
-  // profiles) while this robot plays on is gone: its process died or its link is down. It
-  // leaves the world model at once and comes back with its next pose. (Fast DDS 2.9 does not
-  // report lapsed writers to these best-effort readers, so the lease is kept here.)
+  // A teammate not heard from (pose or status) for the pose liveliness lease (pose_reader in
+  // the XML profiles) while this robot plays on is gone: its process died or its link is
+  // down. It leaves the world model at once and comes back with its next pose. (Fast DDS 2.9
+  // does not report lapsed writers to these best-effort readers, so the lease is kept here;
+  // two streams at 10 Hz each keep a lossy link from looking dead.)
   const auto& lease_qos = team_poses->raw()->get_qos().liveliness().lease_duration;
   const auto pose_lease = std::chrono::duration_cast<Clock::duration>(
       std::chrono::seconds(lease_qos.seconds) + std::chrono::nanoseconds(lease_qos.nanosec));
@@ -247,14 +250,20 @@ int run(const std::string& robot, Team team, const std::string& config_path,
         mates.add(p);
       }
     });
+    statuses->take([&](const msg::AgentStatus& st) {
+      if (const auto it = mate_heard_at.find(st.robot_id()); it != mate_heard_at.end()) {
+        it->second = Clock::now();
+      }
+    });
     for (auto it = mate_heard_at.begin(); it != mate_heard_at.end();) {
       const auto now = Clock::now();
       if (now - it->second <= pose_lease || now - stepped_at > pose_lease) {
         ++it;
         continue;
       }
-      spdlog::info("agent {}: teammate {} lost (silent for {} ms)", robot, it->first,
-                   std::chrono::duration_cast<std::chrono::milliseconds>(now - it->second).count());
+      spdlog::debug(
+          "agent {}: teammate {} lost (silent for {} ms)", robot, it->first,
+          std::chrono::duration_cast<std::chrono::milliseconds>(now - it->second).count());
       mates.forget(it->first);
       core.world().forget_teammate(it->first);
       it = mate_heard_at.erase(it);

@@ -117,6 +117,12 @@ class SimBridge {
   }
 
   bool stopped_on_request() const { return stop_; }
+  // Waits until every agent has the last game state ('finished'), at most `timeout`.
+  void flush_game_state(std::chrono::milliseconds timeout) {
+    game_out_.raw()->wait_for_acknowledgments(
+        eprosima::fastrtps::Duration_t(static_cast<int32_t>(timeout.count() / 1000),
+                                       static_cast<uint32_t>((timeout.count() % 1000) * 1000000)));
+  }
   // Controlled mode: every episode starts on a reset request from sim/control (an
   // evaluation chooses the seeds); the sim waits for it between episodes.
   void set_controlled(bool controlled) { controlled_ = controlled; }
@@ -227,9 +233,12 @@ class SimBridge {
       }
       const auto now = Clock::now();
       for (std::size_t i = 0; i < last_cmd_.size(); ++i) {
-        // A robot whose commands went stale stops (no command is a command to stand).
-        const bool fresh = now - last_cmd_time_[i] < stale;
-        world_.set_command(i, fresh ? last_cmd_[i] : sim::Command{});
+        // A robot whose commands went stale stands still at once.
+        if (now - last_cmd_time_[i] < stale) {
+          world_.set_command(i, last_cmd_[i]);
+        } else {
+          world_.halt(i);
+        }
       }
       const auto outcome = world_.tick();
       ++tick_;
@@ -535,8 +544,11 @@ int main(int argc, char** argv) {
         results.size(), goals, bridge.sim_seconds(), bridge.wall_seconds(),
         bridge.realtime_factor(), bridge.pose_error_cm_mean(), bridge.heading_error_deg_mean());
     if (!report.empty()) write_report(report, scenario, results, bridge);
-    // Let reliable, transient-local 'finished' reach every agent before we go.
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    // Let reliable, transient-local 'finished' reach every agent before we go (on a lossy
+    // link that may take a few resends).
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (!tacit::contract::shutdown_requested())
+      bridge.flush_game_state(std::chrono::milliseconds(1500));
     if (tacit::contract::shutdown_requested()) return 130;
     // A shutdown requested on sim/control (a trainer that is done) is a clean end too.
     const bool complete =

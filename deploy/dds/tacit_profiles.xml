@@ -186,13 +186,18 @@
     </data_reader>
 
     <!-- Game state: reliable and transient-local, so a late joiner gets the recent states;
-         a history of 16 so no transition (goal, then waiting) is overwritten unseen. -->
+         a history of 16 so no transition (goal, then waiting) is overwritten unseen. A
+         heartbeat every 100 ms repairs a sample lost on a lossy link within a tick or two
+         (the default, 3 s, would leave a robot that missed 'kick-off' standing). -->
     <data_writer profile_name="state_writer">
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="state_reader">
       <qos>

@@ -91,7 +91,9 @@ class EnterNetns {
 class LinkEmulator {
  public:
   struct Counters {
-    std::uint64_t in = 0, lost = 0, delivered = 0, overflow = 0;
+    std::uint64_t in = 0, lost_in = 0;        // frames from the host; lost on its uplink
+    std::uint64_t towards = 0, lost_out = 0;  // frames for the host; lost on its downlink
+    std::uint64_t delivered = 0, overflow = 0;
   };
 
   LinkEmulator(const std::string& switch_ns, const std::vector<std::string>& ports,
@@ -206,15 +208,16 @@ class LinkEmulator {
     std::lock_guard<std::mutex> lock(mutex_);
     ++counters_[from].in;
     if (lose(links_[from])) {
-      ++counters_[from].lost;
+      ++counters_[from].lost_in;
       return;
     }
     const auto up = hold(links_[from]);
     const auto now = Clock::now();
     for (std::size_t to = 0; to < fds_.size(); ++to) {
       if (to == from) continue;
+      ++counters_[to].towards;
       if (lose(links_[to])) {
-        ++counters_[to].lost;
+        ++counters_[to].lost_out;
         continue;
       }
       if (queue_.size() >= kLimit) {
@@ -290,7 +293,6 @@ class NetLab {
     }
     return n;
   }
-
 
  private:
   std::string switch_ns() const { return prefix_ + "sw"; }

@@ -255,10 +255,12 @@ TEST(LossyLinks, Test2KeepsPlayingUnderLossDelayAndJitter) {
               static_cast<double>(goals) / n, ci.lo, ci.hi, run.lab().link_mode().c_str());
   if (em) {
     const auto c = em->counters(1);  // r1's link
-    std::printf("figure: r1_link frames_in=%llu lost=%llu delivered=%llu\n",
-                static_cast<unsigned long long>(c.in), static_cast<unsigned long long>(c.lost),
-                static_cast<unsigned long long>(c.delivered));
-    EXPECT_GT(c.lost, 0u) << "the emulator lost nothing";
+    std::printf("figure: r1_link uplink_loss=%.3f (%llu frames) downlink_loss=%.3f (%llu frames)\n",
+                static_cast<double>(c.lost_in) / std::max<std::uint64_t>(1, c.in),
+                static_cast<unsigned long long>(c.in),
+                static_cast<double>(c.lost_out) / std::max<std::uint64_t>(1, c.towards),
+                static_cast<unsigned long long>(c.towards));
+    EXPECT_GT(c.lost_in, 0u) << "the emulator lost nothing";
   }
   std::printf("figure: agents_rss_kb first=%ld max=%ld\n", rss_kb_first, rss_kb_max);
   EXPECT_GE(ci.hi, 0.80) << goals << " goals in " << n << " episodes\n" << json;

@@ -461,6 +461,13 @@ void World::set_command(std::size_t robot, const Command& command) {
   r.action_pending = command.action == Action::kKick || command.action == Action::kPass;
 }
 
+void World::halt(std::size_t robot) {
+  if (robot >= impl_->robots.size()) return;
+  set_command(robot, Command{});
+  RobotState& r = impl_->robots[robot];
+  r.gait_forward = r.gait_strafe = r.gait_turn = 0;
+}
+
 EpisodeOutcome World::tick() {
   Impl& m = *impl_;
   const int substeps = std::max(1, m.scenario.physics_substeps);

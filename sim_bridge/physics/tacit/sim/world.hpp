@@ -69,6 +69,9 @@ class World {
   void place(const std::vector<Pose2>& robot_poses, Vec2 ball);
 
   void set_command(std::size_t robot, const Command& command);
+  // Stands the robot still at once, gait and all (a robot bridge's stop on stale commands),
+  // rather than slowing down as a zero command does.
+  void halt(std::size_t robot);
   // Advances one control period (scenario.control_period_s in physics_substeps steps),
   // runs the referee, returns the episode's state after the tick.
   EpisodeOutcome tick();
