@@ -393,12 +393,11 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       if (spdlog::should_log(spdlog::level::trace)) {
         std::string why;
         for (std::size_t i = 0; i < d.activation_count; ++i) {
-          why +=
-              fmt::format(" {}({})w{:.2f}#{}", d.activations[i].name, d.activations[i].bound_object,
-                          d.activations[i].weight, d.activations[i].case_id);
+          why += fmt::format(" {}({})w{:.2f}#{}", d.activations[i].name,
+                             d.activations[i].bound_object, d.activations[i].weight,
+                             d.activations[i].case_id);
         }
-        spdlog::trace("tick {} holding {} behaviours{}", s.tick(), core.world().holding_ball(),
-                      why);
+        spdlog::trace("tick {} holding {} behaviours{}", s.tick(), core.world().holding_ball(), why);
       }
       spdlog::trace("tick {} pose {} {} {} cmd {} {} {} {} mates {} ball {}", s.tick(), est.pose.x,
                     est.pose.y, est.pose.theta, cmd.forward(), cmd.strafe(), cmd.turn(),

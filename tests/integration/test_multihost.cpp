@@ -67,7 +67,7 @@ class MultiHostRun {
   const std::vector<Robot>& robots() const { return robots_; }
   std::map<std::string, std::string> env() const {
     return {{"TACIT_DOMAIN_ID", std::to_string(domain_)},
-            {"TACIT_DDS_PROFILE", "tacit_multihost"},
+            {"TACIT_DDS_PROFILE", profile_},
             {"TACIT_DISCOVERY_SERVER", server_},
             {"TACIT_BUILD_DIR", build_dir()}};
   }
@@ -111,6 +111,9 @@ class MultiHostRun {
   }
   int domain() const { return domain_; }
   const std::string& server() const { return server_; }
+  const std::string& profile() const { return profile_; }
+  // Simple (multicast) discovery instead of the discovery server.
+  void use_multicast_discovery() { profile_ = "tacit_multihost_multicast"; }
 
  private:
   NetLab lab_;
@@ -119,6 +122,7 @@ class MultiHostRun {
   std::string server_;
   std::vector<Robot> robots_;
   int domain_ = unique_domain();
+  std::string profile_ = "tacit_multihost";
 };
 
 // The test's own participant, on the observer host.
@@ -132,7 +136,7 @@ struct Observer {
   }
   static contract::ParticipantOptions options(const MultiHostRun& run) {
     setenv("TACIT_DISCOVERY_SERVER", run.server().c_str(), 1);
-    return {.name = "test_observer", .profile = "tacit_multihost", .domain_id = run.domain()};
+    return {.name = "test_observer", .profile = run.profile(), .domain_id = run.domain()};
   }
   EnterNetns enter;
   contract::Participant participant;
@@ -203,6 +207,29 @@ TEST(MultiHost, Test2AcrossHostsThroughTheDiscoveryServerPlaysAsOnOneMachine) {
   const std::string local_json = read_file(local_report);
   EXPECT_EQ(json.substr(json.find("\"results\"")),
             local_json.substr(local_json.find("\"results\"")));
+}
+
+// The same with simple multicast discovery and no server.
+TEST(MultiHost, Test2AcrossHostsWithMulticastDiscovery) {
+  SKIP_WITHOUT_NETNS();
+  MultiHostRun run("test2.yaml");
+  run.use_multicast_discovery();
+  Observer obs(run);
+  auto agents = run.agents();
+  const std::string report = run.dir() + "/report.json";
+  auto sim = run.sim({"--episodes", "2", "--seed", "5", "--report", report});
+  std::map<std::string, int> max_teammates;
+  poll_until(180s, [&] {
+    obs.statuses->take([&](const msg::AgentStatus& s) {
+      max_teammates[s.robot_id()] = std::max<int>(max_teammates[s.robot_id()], s.teammates_known());
+    });
+    return !sim->running();
+  });
+  ASSERT_EQ(sim->wait_for(1s), 0) << run.logs();
+  for (auto& [id, a] : agents) EXPECT_EQ(a->wait_for(5s), 0) << id << "\n" << run.logs();
+  EXPECT_EQ(max_teammates["r1"], 1);
+  EXPECT_EQ(max_teammates["r2"], 1);
+  EXPECT_NE(read_file(report).find("\"episodes\": 2"), std::string::npos);
 }
 
 // Test 2 in real time with every robot's link lossy (20 % loss, 30 ms +- 10 ms, each way; a
