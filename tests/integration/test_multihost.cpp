@@ -328,7 +328,8 @@ TEST(LossyLinks, StaleCommandsStopTheRobotAndFreshOnesMoveItAgain) {
     });
     obs.commands["r1"]->take([&](const msg::MotionCommand& c) {
       ++cmds;
-      if (moving(c)) last_cmd = Clock::now();
+      last_cmd = Clock::now();
+      (void)c;
     });
   };
   auto moved = [](const Seen& a, const Seen& b) {
