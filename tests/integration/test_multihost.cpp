@@ -346,16 +346,22 @@ TEST(LossyLinks, StaleCommandsStopTheRobotAndFreshOnesMoveItAgain) {
     pump();
     return false;
   });
-  // The last truth in which r1 still moved ends its last moving period.
-  std::size_t last_moving = 0;
-  for (std::size_t i = 1; i < r1.size(); ++i) {
-    if (r1[i].at > frozen_at - 500ms && moved(r1[i - 1], r1[i])) last_moving = i;
-  }
-  ASSERT_GT(last_moving, 0u);
+  // r1 stood still from the end of the last period it moved in before its first still one
+  // (later moves are pushes by the others: test 2 crowds the ball).
   ASSERT_GT(last_cmd, frozen_at - 1s);
-  const double stop_ms = ms_between(last_cmd, r1[last_moving].at);
-  EXPECT_FALSE(moved(r1[r1.size() - 2], r1.back())) << "r1 still moves with its agent frozen";
-  std::printf("figure: stale_stop_ms=%.0f (last command seen -> last moving tick)\n", stop_ms);
+  std::size_t first_still = 0;
+  for (std::size_t i = 1; i < r1.size() && first_still == 0; ++i) {
+    if (r1[i].at > last_cmd && !moved(r1[i - 1], r1[i])) first_still = i;
+  }
+  ASSERT_GT(first_still, 0u) << "r1 never stood still with its agent frozen";
+  const double stop_ms = std::max(0.0, ms_between(last_cmd, r1[first_still - 1].at));
+  const auto& end = r1.back();
+  const auto& second_before =
+      *std::find_if(r1.begin(), r1.end(), [&](const Seen& v) { return v.at > end.at - 1s; });
+  EXPECT_LT(std::hypot(end.x - second_before.x, end.y - second_before.y), 0.03)
+      << "r1 still walks with its agent frozen";
+  std::printf("figure: stale_stop_ms=%.0f (last command seen -> end of last moving period)\n",
+              stop_ms);
   EXPECT_LE(stop_ms, 300.0);
   const std::size_t before_thaw = r1.size();
   agents["r1"]->signal(SIGCONT);
