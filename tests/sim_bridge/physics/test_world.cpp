@@ -92,6 +92,30 @@ TEST(World, HeldBallFollowsTheRobot) {
   EXPECT_GT((w.robot_pose(0).position() - start.position()).norm(), 0.6);
 }
 
+// Stale commands: halt stands a walking robot still within the tick; a zero command only
+// slows its gait down.
+TEST(World, HaltStandsTheRobotStillAtOnceAZeroCommandSlowsDown) {
+  for (const bool halt : {true, false}) {
+    World w(FieldModel::standard(), make_scenario(1));
+    w.place({{-0.5, 0.0, 0.0}}, {0.8, 0.6});
+    w.set_command(0, {1.0, 0.0, 0.0, Action::kNone});
+    run(w, 10);
+    if (halt) {
+      w.halt(0);
+    } else {
+      w.set_command(0, {});
+    }
+    const Pose2 before = w.robot_pose(0);
+    w.tick();
+    const double moved = (w.robot_pose(0).position() - before.position()).norm();
+    if (halt) {
+      EXPECT_LT(moved, 1e-4);
+    } else {
+      EXPECT_GT(moved, 0.005);
+    }
+  }
+}
+
 TEST(World, KickReleasesAndMovesTheBall) {
   World w(FieldModel::standard(), make_scenario(1));
   place_holding(w, {-0.8, 0.3, 0.0});
