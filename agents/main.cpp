@@ -261,7 +261,7 @@ int run(const std::string& robot, Team team, const std::string& config_path,
         ++it;
         continue;
       }
-      spdlog::debug(
+      spdlog::info(
           "agent {}: teammate {} lost (silent for {} ms)", robot, it->first,
           std::chrono::duration_cast<std::chrono::milliseconds>(now - it->second).count());
       mates.forget(it->first);
