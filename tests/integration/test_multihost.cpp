@@ -15,6 +15,7 @@
 #include "process.hpp"
 #include "tacit/contract/dds.hpp"
 #include "tacit/eval/report.hpp"
+#include "tacit/geometry.hpp"
 
 namespace tacit::testing {
 namespace {
@@ -346,21 +347,33 @@ TEST(LossyLinks, StaleCommandsStopTheRobotAndFreshOnesMoveItAgain) {
     pump();
     return false;
   });
-  // r1 stood still from the end of the last period it moved in before its first still one
-  // (later moves are pushes by the others: test 2 crowds the ball).
+  // r1 stood still from the end of the last period it walked in before its first still one.
+  // Test 2 crowds the ball, so a stopped robot still gets pushed: "still" is moving less than
+  // a third of its walking pace (per tick, in the second before the freeze).
+  auto step = [](const Seen& a, const Seen& b) {
+    return std::hypot(b.x - a.x, b.y - a.y) + 0.1 * std::abs(wrap_angle(b.theta - a.theta));
+  };
+  std::vector<double> pace;
+  for (std::size_t i = 1; i < r1.size(); ++i) {
+    if (r1[i].at > frozen_at - 1s && r1[i].at <= frozen_at) pace.push_back(step(r1[i - 1], r1[i]));
+  }
+  ASSERT_GE(pace.size(), 5u);
+  std::nth_element(pace.begin(), pace.begin() + pace.size() / 2, pace.end());
+  const double walk = pace[pace.size() / 2];
+  ASSERT_GT(walk, 0.003) << "r1 was not walking when its agent was frozen";
+  auto walks = [&](const Seen& a, const Seen& b) { return step(a, b) > walk / 3; };
   ASSERT_GT(last_cmd, frozen_at - 1s);
   std::size_t first_still = 0;
   for (std::size_t i = 1; i < r1.size() && first_still == 0; ++i) {
-    if (r1[i].at > last_cmd && !moved(r1[i - 1], r1[i])) first_still = i;
+    if (r1[i].at > last_cmd && !walks(r1[i - 1], r1[i])) first_still = i;
   }
   ASSERT_GT(first_still, 0u) << "r1 never stood still with its agent frozen";
   const double stop_ms = std::max(0.0, ms_between(last_cmd, r1[first_still - 1].at));
-  const auto& end = r1.back();
-  const auto& second_before =
-      *std::find_if(r1.begin(), r1.end(), [&](const Seen& v) { return v.at > end.at - 1s; });
-  EXPECT_LT(std::hypot(end.x - second_before.x, end.y - second_before.y), 0.03)
-      << "r1 still walks with its agent frozen";
-  std::printf("figure: stale_stop_ms=%.0f (last command seen -> end of last moving period)\n",
+  int still = 0, after = 0;
+  for (std::size_t i = first_still; i < r1.size(); ++i, ++after) still += !walks(r1[i - 1], r1[i]);
+  EXPECT_GE(still * 10, after * 8)
+      << "r1 walked in " << after - still << " of " << after << " ticks with its agent frozen";
+  std::printf("figure: stale_stop_ms=%.0f (last command seen -> end of last walking period)\n",
               stop_ms);
   EXPECT_LE(stop_ms, 300.0);
   const std::size_t before_thaw = r1.size();
