@@ -213,7 +213,8 @@ int run(const std::string& robot, Team team, const std::string& config_path,
   // the XML profiles) while this robot plays on is gone: its process died or its link is
   // down. It leaves the world model at once and comes back with its next pose. (Fast DDS 2.9
   // does not report lapsed writers to these best-effort readers, so the lease is kept here;
-  // two streams at 10 Hz each keep a lossy link from looking dead.)
+  // two streams at 10 Hz each keep a lossy link from looking dead. Not in lockstep: there
+  // the sim waits for every agent, and a slow one must not be dropped.)
   const auto& lease_qos = team_poses->raw()->get_qos().liveliness().lease_duration;
   const auto pose_lease = std::chrono::duration_cast<Clock::duration>(
       std::chrono::seconds(lease_qos.seconds) + std::chrono::nanoseconds(lease_qos.nanosec));
@@ -257,13 +258,12 @@ int run(const std::string& robot, Team team, const std::string& config_path,
     });
     for (auto it = mate_heard_at.begin(); it != mate_heard_at.end();) {
       const auto now = Clock::now();
-      if (now - it->second <= pose_lease || now - stepped_at > pose_lease) {
+      if (lockstep || now - it->second <= pose_lease || now - stepped_at > pose_lease) {
         ++it;
         continue;
       }
-      spdlog::info(
-          "agent {}: teammate {} lost (silent for {} ms)", robot, it->first,
-          std::chrono::duration_cast<std::chrono::milliseconds>(now - it->second).count());
+      spdlog::info("agent {}: teammate {} lost (silent for {} ms)", robot, it->first,
+                   std::chrono::duration_cast<std::chrono::milliseconds>(now - it->second).count());
       mates.forget(it->first);
       core.world().forget_teammate(it->first);
       it = mate_heard_at.erase(it);

@@ -55,7 +55,7 @@ episodes: 1
 episode_timeout_s: 60
 seed: 1
 attacking_team: blue
-command_timeout_s: 0.3
+command_timeout_s: 0.25  # real time (--clock realtime): the first tick after this stands the robot still, within 300 ms of its last command
 ball:
   start: {x: [-0.1, 0.1], y: [-0.1, 0.1]}
   kick_speed_mps: 1.4

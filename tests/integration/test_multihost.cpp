@@ -171,7 +171,7 @@ bool poll_until(std::chrono::milliseconds timeout, F&& step) {
 // run depends on crossed the test network.
 TEST(MultiHost, Test2AcrossHostsThroughTheDiscoveryServerPlaysAsOnOneMachine) {
   SKIP_WITHOUT_NETNS();
-  MultiHostRun run("test2.yaml");
+  MultiHostRun run("test2_detections.yaml");
   EXPECT_EQ(run.lab().link_mode(), "bridge");
   Observer obs(run);
   auto server = run.discovery_server();
@@ -200,8 +200,8 @@ TEST(MultiHost, Test2AcrossHostsThroughTheDiscoveryServerPlaysAsOnOneMachine) {
   // The same seed on one machine (localhost profile) gives the same episodes.
   const std::string local_report = run.dir() + "/local.json";
   ChildProcess local(
-      {deploy_dir() + "/tacit", "launch", deploy_dir() + "/scenarios/test2.yaml", "--episodes", "3",
-       "--seed", "5", "--report", local_report},
+      {deploy_dir() + "/tacit", "launch", deploy_dir() + "/scenarios/test2_detections.yaml",
+       "--episodes", "3", "--seed", "5", "--report", local_report},
       {{"TACIT_DOMAIN_ID", std::to_string(run.domain() + 1)}, {"TACIT_BUILD_DIR", build_dir()}},
       run.dir() + "/local_launch.txt");
   ASSERT_EQ(local.wait_for(180s), 0) << read_file(run.dir() + "/local_launch.txt");
@@ -213,7 +213,7 @@ TEST(MultiHost, Test2AcrossHostsThroughTheDiscoveryServerPlaysAsOnOneMachine) {
 // The same with simple multicast discovery and no server.
 TEST(MultiHost, Test2AcrossHostsWithMulticastDiscovery) {
   SKIP_WITHOUT_NETNS();
-  MultiHostRun run("test2.yaml");
+  MultiHostRun run("test2_detections.yaml");
   run.use_multicast_discovery();
   Observer obs(run);
   auto agents = run.agents();
@@ -233,15 +233,15 @@ TEST(MultiHost, Test2AcrossHostsWithMulticastDiscovery) {
   EXPECT_NE(read_file(report).find("\"episodes\": 2"), std::string::npos);
 }
 
-// Test 2 in real time with every robot's link lossy (20 % loss, 30 ms +- 10 ms, each way; a
-// robot-to-robot sample crosses two such links). A handful of episodes cannot show a rate
+// Test 2 (detections) in real time with every robot's link lossy (20 % loss, 30 ms +- 10 ms, each
+// way; a robot-to-robot sample crosses two such links). A handful of episodes cannot show a rate
 // >= 0.80; the test fails when they show it is below (Wilson 95 % upper bound < 0.80), and
 // deploy/multihost_eval.sh measures the rate over many episodes.
 TEST(LossyLinks, Test2KeepsPlayingUnderLossDelayAndJitter) {
   SKIP_WITHOUT_NETNS();
   const int episodes = env_int("TACIT_MULTIHOST_EPISODES", 4);
   const int seed = env_int("TACIT_MULTIHOST_SEED", 11);
-  MultiHostRun run("test2_realtime.yaml", {{"r1", kLossy}, {"r2", kLossy}, {"r3", kLossy}});
+  MultiHostRun run("test2_detections.yaml", {{"r1", kLossy}, {"r2", kLossy}, {"r3", kLossy}});
   Observer obs(run);
   auto server = run.discovery_server();
   auto agents = run.agents();
@@ -305,11 +305,11 @@ TEST(LossyLinks, Test2KeepsPlayingUnderLossDelayAndJitter) {
 // back: its agent is frozen (SIGSTOP) and thawed, on the lossy network.
 TEST(LossyLinks, StaleCommandsStopTheRobotAndFreshOnesMoveItAgain) {
   SKIP_WITHOUT_NETNS();
-  MultiHostRun run("test2_realtime.yaml", {{"r1", kLossy}, {"r2", kLossy}, {"r3", kLossy}});
+  MultiHostRun run("test2_detections.yaml", {{"r1", kLossy}, {"r2", kLossy}, {"r3", kLossy}});
   Observer obs(run);
   auto server = run.discovery_server();
   auto agents = run.agents();
-  auto sim = run.sim({"--episodes", "1000", "--seed", "3"});
+  auto sim = run.sim({"--clock", "realtime", "--episodes", "1000", "--seed", "3"});
   // r1's truth pose per tick, and when the observer got it.
   struct Seen {
     std::uint64_t tick;
@@ -394,11 +394,11 @@ TEST(LossyLinks, StaleCommandsStopTheRobotAndFreshOnesMoveItAgain) {
 // restarted, it has the team's state within 2 s and plays on.
 TEST(Faults, AgentKilledIsNoticedAndRejoinsWhenRestarted) {
   SKIP_WITHOUT_NETNS();
-  MultiHostRun run("test2_realtime.yaml");
+  MultiHostRun run("test2_detections.yaml");
   Observer obs(run);
   auto server = run.discovery_server();
   auto agents = run.agents();
-  auto sim = run.sim({"--episodes", "1000", "--seed", "4"});
+  auto sim = run.sim({"--clock", "realtime", "--episodes", "1000", "--seed", "4"});
   std::map<std::string, msg::AgentStatus> last;
   std::map<std::string, Clock::time_point> last_motion;
   auto pump = [&] {
@@ -465,11 +465,11 @@ TEST(Faults, AgentKilledIsNoticedAndRejoinsWhenRestarted) {
 // The sim bridge killed: no agent commands motion any more; a new sim bridge and play goes on.
 TEST(Faults, SimBridgeKilledStopsEveryAgentAndPlayResumesWhenItReturns) {
   SKIP_WITHOUT_NETNS();
-  MultiHostRun run("test2_realtime.yaml");
+  MultiHostRun run("test2_detections.yaml");
   Observer obs(run);
   auto server = run.discovery_server();
   auto agents = run.agents();
-  auto sim = run.sim({"--episodes", "1000", "--seed", "6"});
+  auto sim = run.sim({"--clock", "realtime", "--episodes", "1000", "--seed", "6"});
   std::map<std::string, Clock::time_point> last_motion;
   std::uint64_t truth_ticks = 0;
   auto pump = [&] {
@@ -495,7 +495,8 @@ TEST(Faults, SimBridgeKilledStopsEveryAgentAndPlayResumesWhenItReturns) {
     EXPECT_LT(ms_between(killed_at, at), 150.0) << id << " still commands motion";
   }
   const auto restarted_at = Clock::now();
-  auto sim2 = run.sim({"--episodes", "1000", "--seed", "7"}, "sim_restarted.log");
+  auto sim2 =
+      run.sim({"--clock", "realtime", "--episodes", "1000", "--seed", "7"}, "sim_restarted.log");
   truth_ticks = 0;
   EXPECT_TRUE(poll_until(10s,
                          [&] {
