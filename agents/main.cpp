@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <deque>
 #include <map>
 
@@ -160,6 +161,8 @@ int run(const std::string& robot, Team team, const std::string& config_path,
   contract::Participant participant({.name = "tacit_agent_" + robot});
   auto sensing = participant.reader(topics::kSensing, robot);
   auto team_poses = participant.reader(topics::kTeamPose);
+  // Teammates' statuses: a second sign of life beside their poses (see mate_heard_at).
+  auto statuses = participant.reader(topics::kAgentStatus);
   auto game = participant.reader(topics::kGameState);
   auto cmd_out = participant.writer(topics::kCommand, robot);
   auto pose_out = participant.writer(topics::kTeamPose);
@@ -206,10 +209,30 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       config.expect_trainer ? std::chrono::milliseconds(10000) : std::chrono::milliseconds(200);
   Clock::time_point waiting_for_trainer_since{};
   std::uint64_t training_seq = 0;
+  // A teammate not heard from (pose or status) for the pose liveliness lease (pose_reader in
+  // the XML profiles) while this robot plays on is gone: its process died or its link is
+  // down. It leaves the world model at once and comes back with its next pose. (Fast DDS 2.9
+  // does not report lapsed writers to these best-effort readers, so the lease is kept here;
+  // two streams at 10 Hz each keep a lossy link from looking dead. Not in lockstep: there
+  // the sim waits for every agent, and a slow one must not be dropped.)
+  const auto& lease_qos = team_poses->raw()->get_qos().liveliness().lease_duration;
+  const auto pose_lease = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::seconds(lease_qos.seconds) + std::chrono::nanoseconds(lease_qos.nanosec));
+  std::map<std::string, Clock::time_point> mate_heard_at;
+  Clock::time_point stepped_at{};
+  msg::AgentStatus last_status;
+  // More sensing than this waiting means the agent is behind: the oldest goes.
+  constexpr std::size_t kMaxPending = 8;
 
   while (!contract::shutdown_requested() && !finished) {
-    waiter.wait(pending.empty() ? std::chrono::microseconds(200000)
-                                : std::chrono::microseconds(2000));
+    auto wait =
+        pending.empty() ? std::chrono::microseconds(200000) : std::chrono::microseconds(2000);
+    for (const auto& [id, at] : mate_heard_at) {  // wake when a teammate's lease ends
+      const auto left = std::chrono::duration_cast<std::chrono::microseconds>(
+          at + pose_lease - Clock::now() + std::chrono::milliseconds(1));
+      wait = std::clamp(left, std::chrono::microseconds(0), wait);
+    }
+    waiter.wait(wait);
     game->take([&](const msg::GameState& g) {
       if (g.phase() == msg::PHASE_FINISHED) finished = true;
       lockstep = g.lockstep();
@@ -224,9 +247,29 @@ int run(const std::string& robot, Team team, const std::string& config_path,
     });
     team_poses->take([&](const msg::PoseEstimate& p) {
       if (p.robot_id() != robot && p.team() == static_cast<std::uint8_t>(team)) {
+        mate_heard_at[p.robot_id()] = Clock::now();
         mates.add(p);
       }
     });
+    statuses->take([&](const msg::AgentStatus& st) {
+      if (const auto it = mate_heard_at.find(st.robot_id()); it != mate_heard_at.end()) {
+        it->second = Clock::now();
+      }
+    });
+    for (auto it = mate_heard_at.begin(); it != mate_heard_at.end();) {
+      const auto now = Clock::now();
+      if (lockstep || now - it->second <= pose_lease || now - stepped_at > pose_lease) {
+        ++it;
+        continue;
+      }
+      spdlog::info("agent {}: teammate {} lost (silent for {} ms)", robot, it->first,
+                   std::chrono::duration_cast<std::chrono::milliseconds>(now - it->second).count());
+      mates.forget(it->first);
+      core.world().forget_teammate(it->first);
+      it = mate_heard_at.erase(it);
+      last_status.teammates_known(static_cast<std::uint16_t>(core.world().teammates().size()));
+      status_out.write(last_status);  // tell the team now, not at the next tick
+    }
     teleop->take([&](const msg::TeleopCommand& t) {
       if (t.robot_id() != robot) return;
       if (trainer && t.sequence_number() < trainer->sequence_number() &&
@@ -239,7 +282,17 @@ int run(const std::string& robot, Team team, const std::string& config_path,
     sensing->take([&](const msg::RobotSensing& s) {
       if (s.robot_id() != robot) return;
       if (first_sensing_at == Clock::time_point{}) first_sensing_at = Clock::now();
+      // Ticks far behind the last one answered: a new sim bridge (it restarted), not a
+      // late sample; start over as if new.
+      if (answered_any && s.episode() == episode && s.tick() + 5 < last_tick) {
+        spdlog::info("agent {}: sensing restarted at tick {} (was {}): a new sim bridge", robot,
+                     s.tick(), last_tick);
+        answered_any = false;
+        episode = UINT32_MAX;
+        pending.clear();
+      }
       pending.push_back(s);
+      if (pending.size() > kMaxPending) pending.pop_front();
     });
     while (!pending.empty()) {
       const msg::RobotSensing s = pending.front();
@@ -340,12 +393,11 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       if (spdlog::should_log(spdlog::level::trace)) {
         std::string why;
         for (std::size_t i = 0; i < d.activation_count; ++i) {
-          why +=
-              fmt::format(" {}({})w{:.2f}#{}", d.activations[i].name, d.activations[i].bound_object,
-                          d.activations[i].weight, d.activations[i].case_id);
+          why += fmt::format(" {}({})w{:.2f}#{}", d.activations[i].name,
+                             d.activations[i].bound_object, d.activations[i].weight,
+                             d.activations[i].case_id);
         }
-        spdlog::trace("tick {} holding {} behaviours{}", s.tick(), core.world().holding_ball(),
-                      why);
+        spdlog::trace("tick {} holding {} behaviours{}", s.tick(), core.world().holding_ball(), why);
       }
       spdlog::trace("tick {} pose {} {} {} cmd {} {} {} {} mates {} ball {}", s.tick(), est.pose.x,
                     est.pose.y, est.pose.theta, cmd.forward(), cmd.strafe(), cmd.turn(),
@@ -382,6 +434,8 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       if (s.tick() % kParticlesEveryTicks == 0 && particles_out.matched() > 0) {
         particles_out.write(particle_sample(core.filter(), robot, s));
       }
+      last_status = status;
+      stepped_at = Clock::now();
       if (training) {
         training_out.write(
             training_sample(core, s, cmd, trainer->behavior().to_string(), ++training_seq));
