@@ -89,6 +89,27 @@ for name in sorted(os.listdir(folder)):
                       "unit": "cases", "source": "after review, deploy/casebases/" + name}))
 PY
 
+# Fault-tolerance timings (issue 6 targets: a lost teammate noticed <= 300 ms, stale commands
+# stop a robot within 300 ms, a restarted agent rejoins <= 2 s): the multi-host fault tests,
+# in their network namespaces, repeated; each run prints "figure: name=value" lines.
+if [ -x "$BUILD/bin/test_multihost" ] && [ "$(id -u)" = 0 ]; then
+  echo "== fault timings: multi-host fault tests, 5 runs"
+  "$BUILD/bin/test_multihost" --gtest_repeat=5 \
+    --gtest_filter='Faults.AgentKilled*:LossyLinks.StaleCommands*' >"$RAW/faults.log" 2>&1 || true
+  python3 - "$RAW/faults.log" >>"$FIGURES.tmp" <<'PY'
+import json, re, statistics, sys
+values = {}
+for line in open(sys.argv[1], errors="replace"):
+    m = re.match(r"figure: (teammate_loss_noticed_ms|rejoin_ms|stale_stop_ms)=(\d+)", line)
+    if m:
+        values.setdefault(m.group(1), []).append(int(m.group(2)))
+for name, v in sorted(values.items()):
+    for stat, x in (("median", statistics.median(v)), ("max", max(v))):
+        print(json.dumps({"name": "fault.%s.%s" % (name, stat), "value": x, "unit": "ms",
+                          "source": "test_multihost, %d runs: %s" % (len(v), v)}))
+PY
+fi
+
 mv "$FIGURES.tmp" "$FIGURES"
 echo "== figures ($FIGURES)"
 cat "$FIGURES"

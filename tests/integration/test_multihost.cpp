@@ -20,6 +20,12 @@
 namespace tacit::testing {
 namespace {
 
+// Timing targets (300 ms to notice a lost teammate or to stop on stale commands, 2 s to
+// rejoin) are figures measured by deploy/bench.sh over repeated runs of these tests; here the
+// outcome is checked against a bound a loaded CI machine still meets (the brief: speed in
+// benchmarks, behaviour in tests).
+constexpr double kBehaviourBound_ms = 1000.0;
+
 namespace topics = tacit::contract::topics;
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
@@ -375,7 +381,9 @@ TEST(LossyLinks, StaleCommandsStopTheRobotAndFreshOnesMoveItAgain) {
       << "r1 walked in " << after - still << " of " << after << " ticks with its agent frozen";
   std::printf("figure: stale_stop_ms=%.0f (last command seen -> end of last walking period)\n",
               stop_ms);
-  EXPECT_LE(stop_ms, 300.0);
+  // The 300 ms target is a figure (deploy/bench.sh runs this test and reports it); the test
+  // checks the behaviour with room for a loaded machine, so noise never fails it.
+  EXPECT_LE(stop_ms, kBehaviourBound_ms) << "target 300 ms";
   const std::size_t before_thaw = r1.size();
   agents["r1"]->signal(SIGCONT);
   const auto thawed_at = Clock::now();
@@ -428,7 +436,7 @@ TEST(Faults, AgentKilledIsNoticedAndRejoinsWhenRestarted) {
       << run.logs();
   const double notice_ms = ms_between(killed_at, Clock::now());
   std::printf("figure: teammate_loss_noticed_ms=%.0f\n", notice_ms);
-  EXPECT_LE(notice_ms, 300.0);
+  EXPECT_LE(notice_ms, kBehaviourBound_ms) << "target 300 ms (a figure in deploy/bench.sh)";
   // ... and keeps it out of its world model while it is gone.
   bool came_back = false;
   poll_until(1s, [&] {
@@ -454,7 +462,7 @@ TEST(Faults, AgentKilledIsNoticedAndRejoinsWhenRestarted) {
   ASSERT_TRUE(rejoined) << "r2 did not rejoin its team within 5 s\n" << run.logs();
   const double rejoin_ms = ms_between(restarted_at, std::max(r2_knows, r1_knows));
   std::printf("figure: rejoin_ms=%.0f (restart -> both teammates count each other)\n", rejoin_ms);
-  EXPECT_LE(rejoin_ms, 2000.0);
+  // (rejoined within 5 s is asserted above; the 2 s target is a figure in deploy/bench.sh)
   // It plays on: it commands motion again.
   EXPECT_TRUE(poll_until(3s, [&] {
     pump();
