@@ -234,6 +234,32 @@ TEST(TrainingLog, HeaderErrorsNameFileAndLine) {
   EXPECT_EQ(message_of(dir.file("missing.csv")).rfind(dir.file("missing.csv") + ": open", 0), 0u);
 }
 
+// tacit-casebase build names its logs on the command line: /dev/zero used to be read until
+// memory ran out, a FIFO blocked for ever.
+TEST(TrainingLog, DevicesDirectoriesAndFifosAreRefusedUnread) {
+  TempDir dir;
+  const std::string fifo = dir.file("pipe.csv");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  for (const std::string& path : {std::string("/dev/zero"), fifo}) {
+    EXPECT_EQ(message_of(path), path + ": not a regular file");
+  }
+}
+
+// The in-memory reader (the fuzz target's entry point) is the file reader.
+TEST(TrainingLog, ParsingTextIsReadingTheFile) {
+  TempDir dir;
+  const std::string path = dir.file("m.csv");
+  const std::string text = "# tacit training log v1\n# robot: r2\n# behavior: b\n" + column_line() +
+                           "\n1,0.1,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\nbad\n";
+  write_text(path, text);
+  const TrainingLog from_file = read_training_log(path);
+  const TrainingLog from_text = parse_training_log(text, path);
+  EXPECT_EQ(from_text.records.size(), 1u);
+  EXPECT_EQ(from_text.records.size(), from_file.records.size());
+  EXPECT_EQ(from_text.bad_lines, from_file.bad_lines);
+  EXPECT_EQ(from_text.header.robot, "r2");
+}
+
 TEST(TrainingLog, TornLastLineIsCountedAndSkipped) {
   TempDir dir;
   const std::string path = dir.file("t.csv");

@@ -13,11 +13,14 @@ std::uint64_t fnv1a(const std::string& s) {
 }  // namespace
 
 AgentConfig AgentConfig::load(const std::string& path) {
-  const ConfigNode root = ConfigNode::load_file(path);
+  return from_config(ConfigNode::load_file(path));
+}
+
+AgentConfig AgentConfig::from_config(const ConfigNode& root) {
   root.expect_only({"controller", "placeholder", "behavior", "behaviors", "layers",
                     "avoid_collision", "localization", "world_model", "expect_trainer"});
   AgentConfig c;
-  c.file = path;
+  c.file = root.file();
   c.expect_trainer = root.get_or<bool>("expect_trainer", false);
   c.controller = arbiter::make_controller(root);
   if (auto n = root.maybe_child("localization")) {

@@ -24,6 +24,7 @@ struct AgentConfig {
   bool expect_trainer = false;
   // Throws ConfigError naming file, line and key.
   static AgentConfig load(const std::string& path);
+  static AgentConfig from_config(const ConfigNode& root);  // the file already read
 };
 
 struct Perception {

@@ -589,10 +589,16 @@ void TrainingLogWriter::sync() {
 // ---- reader ---------------------------------------------------------------------------
 
 TrainingLog read_training_log(const std::string& path) {
-  Fd fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
+  Fd fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK));
   if (fd.get() < 0) fail_io(path, "open", errno);
-  const std::string text = read_all(path, fd.get());
+  // Not a device or a FIFO, which may never end (O_NONBLOCK: opening a FIFO does not wait).
+  struct stat st {};
+  if (::fstat(fd.get(), &st) != 0) fail_io(path, "stat", errno);
+  if (!S_ISREG(st.st_mode)) throw LogError(path + ": not a regular file");
+  return parse_training_log(read_all(path, fd.get()), path);
+}
 
+TrainingLog parse_training_log(std::string_view text, const std::string& path) {
   TrainingLog log;
   log.path = path;
   bool torn = false;

@@ -21,6 +21,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tacit/geometry.hpp"
@@ -113,5 +114,7 @@ struct TrainingLog {
 // torn_lines. (Only a fragment that lacked nothing but its '\n' reads as a good record:
 // `action`, the last column, is a single digit, so a shorter fragment never parses.)
 TrainingLog read_training_log(const std::string& path);
+// The same for a log already in memory; `path` is what errors and TrainingLog::path name.
+TrainingLog parse_training_log(std::string_view text, const std::string& path);
 
 }  // namespace tacit::training
