@@ -54,5 +54,42 @@ TEST(Config, BadFilesGiveOneClearError) {
   std::filesystem::remove(path);
 }
 
+// Found by fuzzing (fuzz_scenario): a key that is a list or a map escaped as yaml-cpp's own
+// exception, not a ConfigError, so a process printed no file or line.
+TEST(Config, ANonScalarKeyIsAConfigError) {
+  const auto c = ConfigNode::from_string("a: 1\n[x, y]: 2\n", "k.yaml");
+  try {
+    c.expect_only({"a"});
+    FAIL() << "a list as a key was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), "k.yaml:2: a key must be a plain name, not a list");
+  }
+  EXPECT_THROW(c.keys(), ConfigError);
+}
+
+// Every error is one line however the file quotes its keys and values: a block map where a
+// string belongs used to be printed whole, over several lines.
+TEST(Config, ErrorsStayOnOneLine) {
+  const auto c = ConfigNode::from_string(
+      "name:\n  a: 1\n  b: 2\ntext: |\n  two\n  lines\n\"x\\ny\": 3\n", "l.yaml");
+  auto message = [](auto&& f) {
+    try {
+      f();
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string m1 = message([&] { c.get<double>("name"); });
+  EXPECT_EQ(m1, "l.yaml:2: name: cannot read a map as the expected type");
+  const std::string m2 = message([&] { c.number("text", 0, 1); });
+  EXPECT_EQ(m2.find('\n'), std::string::npos) << m2;
+  EXPECT_NE(m2.find("l.yaml:4: text:"), std::string::npos) << m2;
+  const std::string m3 = message([&] { c.expect_only({"name", "text"}); });
+  EXPECT_EQ(m3, "l.yaml:7: x\\ny: unknown key");
+  const std::string m4 = message([&] { c.fail("name", std::string(5000, 'z')); });
+  EXPECT_LE(m4.size(), 410u);
+}
+
 }  // namespace
 }  // namespace tacit

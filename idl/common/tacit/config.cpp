@@ -7,14 +7,42 @@
 namespace tacit {
 
 namespace {
+// One line, whatever the file held: keys and values quoted in a message may contain line
+// breaks or control characters, and may be long.
 std::string describe(const std::string& file, int line, const std::string& key,
                      const std::string& problem) {
-  std::string out = file;
-  if (line > 0) out += ":" + std::to_string(line);
-  if (!key.empty()) out += ": " + key;
-  return out + ": " + problem;
+  constexpr std::size_t kMaxLength = 400;
+  std::string text = file;
+  if (line > 0) text += ":" + std::to_string(line);
+  if (!key.empty()) text += ": " + key;
+  text += ": " + problem;
+  std::string out;
+  for (const char c : text) {
+    if (c == '\n') {
+      out += "\\n";
+    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      out += '?';
+    } else {
+      out += c;
+    }
+    if (out.size() >= kMaxLength) return out + "...";
+  }
+  return out;
 }
 }  // namespace
+
+std::string describe_value(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Scalar:
+      return "'" + n.Scalar() + "'";
+    default:
+      return "nothing";
+  }
+}
 
 ConfigError::ConfigError(const std::string& file, int line, const std::string& key,
                          const std::string& problem)
@@ -85,7 +113,13 @@ std::vector<ConfigNode> ConfigNode::elements() const {
 std::vector<std::string> ConfigNode::keys() const {
   if (!node_.IsMap()) fail("", "expected a map");
   std::vector<std::string> out;
-  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) {
+      throw ConfigError(file_, kv.first.Mark().line + 1, path_,
+                        "a key must be a plain name, not " + describe_value(kv.first));
+    }
+    out.push_back(kv.first.Scalar());
+  }
   return out;
 }
 
@@ -93,20 +127,19 @@ double ConfigNode::number(const std::string& key, double lo, double hi) const {
   const double v = get<double>(key);
   if (!std::isfinite(v) || v < lo || v > hi) {
     fail(key, "must be a number in [" + YAML::Dump(YAML::Node(lo)) + ", " +
-                  YAML::Dump(YAML::Node(hi)) + "], got " + YAML::Dump(raw(key, true)));
+                  YAML::Dump(YAML::Node(hi)) + "], got " + describe_value(raw(key, true)));
   }
   return v;
 }
 
-double ConfigNode::number_or(const std::string& key, double fallback, double lo,
-                             double hi) const {
+double ConfigNode::number_or(const std::string& key, double fallback, double lo, double hi) const {
   return has(key) ? number(key, lo, hi) : fallback;
 }
 
 void ConfigNode::expect_only(std::initializer_list<const char*> allowed) const {
   for (const std::string& k : keys()) {
-    const bool known = std::any_of(allowed.begin(), allowed.end(),
-                                   [&](const char* a) { return k == a; });
+    const bool known =
+        std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return k == a; });
     if (!known) {
       throw ConfigError(file_, node_[k].Mark().line + 1, key_path(k), "unknown key");
     }

@@ -30,6 +30,9 @@ class ConfigError : public std::runtime_error {
   int line_;
 };
 
+// How an error message quotes a value: a scalar as 'text', anything else by its kind.
+std::string describe_value(const YAML::Node& n);
+
 // A YAML node that remembers where it came from.
 class ConfigNode {
  public:
@@ -74,7 +77,7 @@ class ConfigNode {
       return n.as<T>();
     } catch (const YAML::Exception&) {
       throw ConfigError(file_, n.Mark().line + 1, key_path(key),
-                        "cannot read '" + YAML::Dump(n) + "' as the expected type");
+                        "cannot read " + describe_value(n) + " as the expected type");
     }
   }
 
