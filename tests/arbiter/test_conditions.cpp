@@ -160,5 +160,21 @@ TEST(Conditions, NestingIsBoundedByTheFixedEvaluationStack) {
                "column 1: nested more than 32 deep");
 }
 
+// Found by review for fuzzing (fuzz_condition): the parser recursed once per 'not' or '('
+// before any depth check, so a long enough condition overflowed the stack.
+TEST(Conditions, DeepNotsAndParenthesesAreAnErrorNotAStackOverflow) {
+  std::string parens(200000, '(');
+  EXPECT_STREQ(parse_error(parens + "true").what(),
+               "column 65: nested more than 64 deep ('not' and '(')");
+  std::string nots;
+  for (int i = 0; i < 100000; ++i) nots += "not ";
+  EXPECT_STREQ(parse_error(nots + "true").what(),
+               "column 257: nested more than 64 deep ('not' and '(')");
+  const auto w = WorldBuilder().build();
+  std::string fine;
+  for (int i = 0; i < 63; ++i) fine += "not ";
+  EXPECT_TRUE(eval(fine + "false", w));  // 63 nots of false
+}
+
 }  // namespace
 }  // namespace tacit::arbiter

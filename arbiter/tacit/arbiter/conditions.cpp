@@ -129,6 +129,15 @@ class Condition::Parser {
   }
 
   void factor() {
+    // factor() recurses on 'not' and '(': bound it, or a long enough text overflows the stack.
+    if (++nesting_ > kMaxNesting) {
+      throw ConditionError(current_.column, "nested more than " + std::to_string(kMaxNesting) +
+                                                " deep ('not' and '(')");
+    }
+    struct Unnest {
+      std::size_t& n;
+      ~Unnest() { --n; }
+    } unnest{nesting_};
     if (is_keyword("not")) {
       advance();
       factor();
@@ -296,8 +305,10 @@ class Condition::Parser {
     current_ = t;
   }
 
+  static constexpr std::size_t kMaxNesting = 64;
   std::string_view text_;
   std::size_t pos_ = 0;
+  std::size_t nesting_ = 0;
   Token current_;
   std::vector<Op>& out_;
 };
