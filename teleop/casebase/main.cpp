@@ -90,7 +90,11 @@ int run_build(const BuildArgs& a) {
       } catch (const std::exception&) {
         v = 0;
       }
-      if (!(v > 0) || !std::isfinite(v)) throw BadInput("--scale " + s + ": VALUE must be > 0");
+      if (!(v >= cbr::kMinInputScale && v <= cbr::kMaxInputScale)) {
+        throw BadInput("--scale " + s + ": VALUE must be in [" +
+                       cbr::format_number(cbr::kMinInputScale) + ", " +
+                       cbr::format_number(cbr::kMaxInputScale) + "]");
+      }
       opt.scales[k] = v;
     }
   }

@@ -2,6 +2,7 @@
 // error for each kind of malformed file.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -158,6 +159,22 @@ TEST(CaseBaseFile, FailedWriteLeavesTheOldFile) {
   EXPECT_EQ(files, 2);  // cb.csv and blocked/, no temporary
 }
 
+// An agent configuration may name any path as a case-base: /dev/zero used to be read until
+// memory ran out, a FIFO blocked the agent for ever.
+TEST(CaseBaseFile, DevicesDirectoriesAndFifosAreRefusedUnread) {
+  TempDir dir;
+  const std::string fifo = dir.file("pipe.csv");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  for (const std::string& path : {std::string("/dev/zero"), dir.path().string(), fifo}) {
+    try {
+      read_case_base(path);
+      FAIL() << path << " was read";
+    } catch (const CaseBaseError& e) {
+      EXPECT_EQ(std::string(e.what()), path + ": not a regular file");
+    }
+  }
+}
+
 TEST(CaseBaseFile, MissingFileNamesThePath) {
   try {
     read_case_base("/nonexistent/dir/cb.csv");
@@ -219,6 +236,11 @@ INSTANTIATE_TEST_SUITE_P(
         Malformed{"input_unit", "unit=cm", "unit=m", 3, "unit must be unit=cm"},
         Malformed{"input_angle", "angle=yes", "angle=no", 4, "must be angle=yes"},
         Malformed{"scale", "deg angle=yes scale=1", "deg angle=yes scale=0", 4, "scale=0"},
+        // Retrieval divides by the scale: a tiny one (or a huge input) made the distances
+        // infinite and the case-base, though read, could not be indexed.
+        Malformed{"scale_tiny", "cm angle=no scale=1", "cm angle=no scale=1e-300", 3,
+                  "scale=1e-300 is not a number in [0.001, 1e+06]"},
+        Malformed{"input_huge", "1,100,", "1,1e300,", 9, "O_rho 1e300 is outside [-1e+06, 1e+06]"},
         Malformed{"missing_input", "# input: O_theta unit=deg angle=yes scale=1\n", "", 7,
                   "declares 1 inputs"},
         Malformed{"missing_thresholds", "# thresholds: input=5 output=0.25 null_epsilon=0.05\n", "",

@@ -146,7 +146,10 @@ TEST_F(CasebaseCli, BadInputIsOneLineAndExitTwo) {
   expect_bad_input("build --behavior get_object " + log + " -o " + out + " --scale O_phi=2",
                    "--scale O_phi=2: expected NAME=VALUE with NAME one of O_rho, O_theta");
   expect_bad_input("build --behavior get_object " + log + " -o " + out + " --scale O_rho=-1",
-                   "VALUE must be > 0");
+                   "VALUE must be in [0.001, 1e+06]");
+  // A scale the case-base reader would refuse is refused before building.
+  expect_bad_input("build --behavior get_object " + log + " -o " + out + " --scale O_rho=1e-300",
+                   "VALUE must be in [0.001, 1e+06]");
   expect_bad_input("build --behavior get_object " + log + " -o " + out + " --input-threshold 0",
                    "input-threshold");
   expect_bad_input("--log-level loud stats " + out, "loud");

@@ -214,7 +214,7 @@ class Parser {
         fail("input " + col.name + ": must be angle=" + std::string(expected_angle));
       }
       col.angle = spec.angle;
-      col.scale = number_field(key, p, "scale", std::numeric_limits<double>::min(), 1e9);
+      col.scale = number_field(key, p, "scale", kMinInputScale, kMaxInputScale);
       cb_.inputs.push_back(std::move(col));
     } else if (key == "thresholds") {
       if (thresholds_) fail("thresholds given twice");
@@ -271,6 +271,10 @@ class Parser {
       const auto v = to_double(f[1 + i]);
       const InputColumn& col = cb_.inputs[i];
       if (!v) fail(col.name + " '" + std::string(f[1 + i]) + "' is not a finite number");
+      if (std::abs(*v) > kMaxInputMagnitude) {
+        fail(col.name + " " + std::string(f[1 + i]) + " is outside [-" +
+             format_number(kMaxInputMagnitude) + ", " + format_number(kMaxInputMagnitude) + "]");
+      }
       if (col.angle && (*v < -180.0 || *v > 180.0)) {
         fail(col.name + " " + std::string(f[1 + i]) + " is outside [-180, 180] deg");
       }
@@ -380,6 +384,18 @@ CaseBase parse_case_base(std::istream& in, const std::string& name) {
 }
 
 CaseBase read_case_base(const std::string& path) {
+  // A configuration may name any path: not a device or a FIFO that never ends or blocks.
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (!ec && fs::exists(status)) {
+    if (!fs::is_regular_file(status)) throw CaseBaseError(path, 0, "not a regular file");
+    const std::uintmax_t size = fs::file_size(path, ec);
+    if (!ec && size > kMaxCaseBaseFileBytes) {
+      throw CaseBaseError(path, 0,
+                          "larger than " + std::to_string(kMaxCaseBaseFileBytes >> 20) + " MiB");
+    }
+  }
   std::ifstream in(path);
   if (!in) throw CaseBaseError(path, 0, describe_errno("cannot open"));
   return parse_case_base(in, path);

@@ -69,6 +69,12 @@ struct Case {
   std::vector<std::uint64_t> conflicts_with;  // earlier case ids (see file comment)
 };
 
+// Bounds that keep retrieval's scaled distances finite (a case-base outside them is refused
+// with its line): input scales, and the magnitude of any input value (cm or deg).
+inline constexpr double kMinInputScale = 1e-3;
+inline constexpr double kMaxInputScale = 1e6;
+inline constexpr double kMaxInputMagnitude = 1e6;
+
 struct InputColumn {
   std::string name;
   std::string unit;
@@ -107,7 +113,9 @@ struct CaseBase {
   std::size_t find(std::uint64_t id) const;
 };
 
-// Reads and checks a case-base. Throws CaseBaseError naming the file and line.
+// Reads and checks a case-base. Throws CaseBaseError naming the file and line; a path that
+// is not a regular file, or a file over kMaxCaseBaseFileBytes, is refused before reading.
+inline constexpr std::uintmax_t kMaxCaseBaseFileBytes = std::uintmax_t{64} << 20;
 CaseBase read_case_base(const std::string& path);
 // `name` is what errors call the stream (normally its path).
 CaseBase parse_case_base(std::istream& in, const std::string& name);
