@@ -15,6 +15,17 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wno-mi
 if(TACIT_WARNINGS_AS_ERRORS)
   add_compile_options(-Werror)
 endif()
+# A fuzzing build (its own build dir, clang++): the libraries with coverage and sanitizers,
+# and only the libFuzzer targets of tests/fuzz. deploy/tacit test and deploy/fuzz.sh make it.
+option(TACIT_FUZZ "Build the libFuzzer targets (tests/fuzz) instead of the tests; needs clang++" OFF)
+if(TACIT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TACIT_FUZZ=ON needs clang++ (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)

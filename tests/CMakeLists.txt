@@ -1,6 +1,10 @@
 # Tests mirror the source folders. Unit tests check behaviour only; speed is measured by
 # the benchmarks (bench_*), which `deploy/tacit bench` runs and never ctest.
 include(GoogleTest)
+if(TACIT_FUZZ)  # a fuzzing build has the fuzz targets and their smoke tests only
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 # tacit_add_test(<name> SOURCES ... LIBS ... [LABELS ...] [TIMEOUT s])
 function(tacit_add_test name)
