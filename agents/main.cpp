@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <deque>
 #include <map>
 
@@ -46,15 +47,33 @@ void perceive(const msg::RobotSensing& s, perception::Detector& detector,
 
 // Teammates' poses by tick, so that in lockstep every agent uses the same (previous-tick)
 // information whatever the delivery order: the run is deterministic for a seed.
+// Only robots the referee names as teammates count (a pose from any other id changes
+// nothing); with no referee yet, at most kMaxTeammates ids are kept, so a participant making
+// up ids can neither fill the world model nor grow this without bound.
 class TeamPoses {
  public:
+  static constexpr std::size_t kMaxTeammates = 15;
   void add(const msg::PoseEstimate& p) {
+    if (roster_known_ && std::find(roster_.begin(), roster_.end(), p.robot_id()) == roster_.end()) {
+      return;
+    }
+    if (!history_.count(p.robot_id()) && history_.size() >= kMaxTeammates) return;
     auto& h = history_[p.robot_id()];
     h.push_back(p);
     while (h.size() > 4) h.pop_front();
   }
   void forget(const std::string& id) { history_.erase(id); }
-  void set_roster(std::vector<std::string> teammates) { roster_ = std::move(teammates); }
+  // Returns the ids heard from that are not on the roster (now forgotten).
+  std::vector<std::string> set_roster(std::vector<std::string> teammates) {
+    roster_ = std::move(teammates);
+    roster_known_ = true;
+    std::vector<std::string> dropped;
+    for (const auto& [id, h] : history_) {
+      if (std::find(roster_.begin(), roster_.end(), id) == roster_.end()) dropped.push_back(id);
+    }
+    for (const auto& id : dropped) history_.erase(id);
+    return dropped;
+  }
   // True when every teammate on the roster that is alive (heard from in the last ticks, or
   // not yet heard from at the start of a run) has published for `tick`.
   bool have_tick(std::uint64_t tick, std::uint64_t first_tick) const {
@@ -84,6 +103,7 @@ class TeamPoses {
  private:
   std::map<std::string, std::deque<msg::PoseEstimate>> history_;
   std::vector<std::string> roster_;
+  bool roster_known_ = false;
 };
 
 msg::ObjectBelief belief(std::optional<Vec2> p) {
@@ -191,6 +211,7 @@ int run(const std::string& robot, Team team, const std::string& config_path,
   constexpr auto kMaxWaitForMatesLockstep = std::chrono::milliseconds(250);
   constexpr auto kMaxWaitForMatesRealTime = std::chrono::milliseconds(30);
   bool lockstep = false;
+  constexpr double kMaxTeammateClockLead_s = 1.0;
   // The referee's game state names the players; without one (a real robot with no game
   // controller) the agent goes on after this long.
   constexpr auto kMaxWaitForRoster = std::chrono::milliseconds(500);
@@ -218,7 +239,7 @@ int run(const std::string& robot, Team team, const std::string& config_path,
         const std::string id = p.robot_id().to_string();
         if (id != robot && p.team() == static_cast<std::uint8_t>(team)) roster.push_back(id);
       }
-      mates.set_roster(std::move(roster));
+      for (const auto& id : mates.set_roster(std::move(roster))) core.world().forget_teammate(id);
       if (!roster_known) spdlog::debug("agent {}: roster of {} players", robot, g.players().size());
       roster_known = true;
     });
@@ -281,8 +302,10 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       }
       if (s.tick() > episode_first_tick)
         mates.for_each_at_or_before(s.tick() - 1, [&](const msg::PoseEstimate& p) {
-          // Only this episode's poses, from the previous tick.
+          // Only this episode's poses, from the previous tick. A stamp far ahead of our own
+          // clock would freeze the teammate (later poses look out of order): not believed.
           if (p.tick() < episode_first_tick) return;
+          if (p.stamp() > s.stamp() + kMaxTeammateClockLead_s) return;
           world_model::Teammate t;
           t.id = p.robot_id();
           t.pose = {p.pose().x(), p.pose().y(), p.pose().theta()};
@@ -376,7 +399,7 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       status.action(cmd.action());
       status.teammates_known(static_cast<std::uint16_t>(core.world().teammates().size()));
       status.rejected_samples(static_cast<std::uint32_t>(
-          sensing->rejected() + team_poses->rejected() + game->rejected()));
+          sensing->rejected() + team_poses->rejected() + game->rejected() + teleop->rejected()));
       status.pose_error_hint(static_cast<float>(core.world().self_sigma_m()));
       status_out.write(status);
       if (s.tick() % kParticlesEveryTicks == 0 && particles_out.matched() > 0) {
@@ -388,7 +411,8 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       }
     }
   }
-  const auto rejected = sensing->rejected() + team_poses->rejected() + game->rejected();
+  const auto rejected =
+      sensing->rejected() + team_poses->rejected() + game->rejected() + teleop->rejected();
   spdlog::info("agent {}: {} after tick {}; {} invalid samples rejected", robot,
                finished ? "game finished" : "stopped", last_tick, rejected);
   return 0;

@@ -7,3 +7,5 @@ add_dependencies(test_training tacit-sim tacit-agent tacit-teleop)
 tacit_add_test(test_experiments SOURCES test_experiments.cpp LIBS tacit_dds TIMEOUT 300
                LABELS integration)
 add_dependencies(test_experiments tacit-sim tacit-agent tacit-eval)
+tacit_add_test(test_hostile SOURCES test_hostile.cpp LIBS tacit_dds TIMEOUT 180 LABELS integration)
+add_dependencies(test_hostile tacit-sim tacit-agent)
