@@ -7,7 +7,7 @@
 # Builds the fuzz targets (tests/fuzz) into their own clang build dir (default
 # build/fuzz, or TACIT_FUZZ_BUILD_DIR), then fuzzes each target for SECONDS (default 600, the
 # issue's 10 minutes per parser), one after the other, from the shipped files in deploy/ and
-# the seeds and regression inputs in tests/fuzz/corpus/<target>/. Hangs (-timeout) and
+# the seeds and regression inputs in tests/fuzz/corpus/<target>/. Hangs (-timeout=10) and
 # memory (-rss_limit_mb, -malloc_limit_mb) count as findings like crashes. The working
 # corpus grows under OUT/corpus/<target> (default OUT: <build-dir>/fuzz/run), findings go
 # to OUT/artifacts/<target>/, logs to OUT/logs/. Prints one summary line per target; exits 1
@@ -17,7 +17,9 @@ set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BUILD=${TACIT_FUZZ_BUILD_DIR:-${TACIT_BUILD_DIR:-"$ROOT/build"}/fuzz}
 OUT="" ONLY="" BUILD_IT=1 RUN_IT=1 SECONDS_PER_TARGET=600
-TIMEOUT_S=5 RSS_LIMIT_MB=1024 MALLOC_LIMIT_MB=512
+# One input of any of these parsers takes milliseconds; 10 s is a hang even on a machine so
+# loaded that a 5 s limit fired on an input that runs in 5 ms (a false alarm seen in a run).
+TIMEOUT_S=${TACIT_FUZZ_TIMEOUT_S:-10} RSS_LIMIT_MB=1024 MALLOC_LIMIT_MB=512
 
 die() { printf 'fuzz.sh: %s\n' "$*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
