@@ -11,3 +11,5 @@ add_dependencies(test_experiments tacit-sim tacit-agent tacit-eval)
 tacit_add_test(test_multihost SOURCES test_multihost.cpp LIBS tacit_dds tacit_eval_report
                TIMEOUT 600 LABELS integration)
 add_dependencies(test_multihost tacit-sim tacit-agent tacit-teleop tacit-viewer)
+tacit_add_test(test_hostile SOURCES test_hostile.cpp LIBS tacit_dds TIMEOUT 180 LABELS integration)
+add_dependencies(test_hostile tacit-sim tacit-agent)
