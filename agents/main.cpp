@@ -184,9 +184,9 @@ int run(const std::string& robot, Team team, const std::string& config_path,
   auto statuses = participant.reader(topics::kAgentStatus);
   auto game = participant.reader(topics::kGameState);
   auto cmd_out = participant.writer(topics::kCommand, robot);
-  auto pose_out = participant.writer(topics::kTeamPose);
-  auto status_out = participant.writer(topics::kAgentStatus);
-  auto particles_out = participant.writer(topics::kParticles);
+  auto pose_out = participant.writer(topics::kTeamPose, robot);
+  auto status_out = participant.writer(topics::kAgentStatus, robot);
+  auto particles_out = participant.writer(topics::kParticles, robot);
   auto teleop = participant.reader(topics::kTeleop, robot);
   auto training_out = participant.writer(topics::kTrainingSample, robot);
   contract::DataWaiter waiter;

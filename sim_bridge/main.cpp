@@ -493,7 +493,7 @@ int main(int argc, char** argv) {
   std::string scenario_path, log_level = "info", report, clock;
   int episodes = -1;
   long long seed = -1;
-  bool print_robots = false;
+  bool print_robots = false, print_secure = false;
   app.add_option("--scenario", scenario_path, "scenario YAML (deploy/scenarios/*.yaml)")
       ->required();
   app.add_option("--episodes", episodes, "override the scenario's episode count")
@@ -509,6 +509,8 @@ int main(int argc, char** argv) {
                "start every episode on a reset request on sim/control (deploy/tacit eval)");
   app.add_flag("--print-robots", print_robots,
                "print 'id team config' for each robot and exit (used by deploy/tacit launch)");
+  app.add_flag("--print-secure", print_secure,
+               "print 'true' if the scenario turns DDS Security on, else 'false', and exit");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error");
   CLI11_PARSE(app, argc, argv);
   spdlog::set_level(spdlog::level::from_str(log_level));
@@ -520,6 +522,10 @@ int main(int argc, char** argv) {
       for (const auto& r : scenario.robots) {
         fmt::print("{} {} {}\n", r.id, tacit::team_name(r.team), r.config);
       }
+      return 0;
+    }
+    if (print_secure) {
+      fmt::print("{}\n", scenario.secure ? "true" : "false");
       return 0;
     }
     if (!clock.empty()) {

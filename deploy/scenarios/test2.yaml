@@ -14,6 +14,8 @@
 #   seed               required, integer >= 0: base seed of the random episode starts
 #   attacking_team     blue (default) | yellow: whose goal ends an episode as a success
 #   command_timeout_s  a robot stops when its last command is older (realtime; default 0.3)
+#   secure             true: DDS Security for every process the launcher starts (default
+#                      false; deploy/SECURITY.md)
 #   ball:              required
 #     start: {x: [min, max], y: [min, max]}   uniform start region (a number = fixed value),
 #                                             inside the field (x in [-1, 1], y in [-0.75, 0.75])

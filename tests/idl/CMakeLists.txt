@@ -1,1 +1,2 @@
 tacit_add_test(test_contract SOURCES test_contract.cpp LIBS tacit_dds TIMEOUT 120)
+tacit_add_test(test_access SOURCES test_access.cpp LIBS tacit_access)

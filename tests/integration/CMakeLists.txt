@@ -13,3 +13,6 @@ tacit_add_test(test_multihost SOURCES test_multihost.cpp LIBS tacit_dds tacit_ev
 add_dependencies(test_multihost tacit-sim tacit-agent tacit-teleop tacit-viewer)
 tacit_add_test(test_hostile SOURCES test_hostile.cpp LIBS tacit_dds TIMEOUT 180 LABELS integration)
 add_dependencies(test_hostile tacit-sim tacit-agent)
+tacit_add_test(test_security SOURCES test_security.cpp LIBS tacit_dds TIMEOUT 400
+               LABELS integration)
+add_dependencies(test_security tacit-sim tacit-agent tacit-eval tacit-access)

@@ -6,12 +6,14 @@
 #include <csignal>
 #include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <mutex>
 #include <set>
 #include <thread>
 #include <vector>
 
 #include "tacit/config.hpp"
+#include "tacit/contract/security.hpp"
 
 namespace tacit::contract {
 
@@ -32,6 +34,46 @@ void wake_all_waiters() {
   for (DataWaiter* w : g_waiters) w->wake();
 }
 }  // namespace
+
+void WriterPartitions::set(const dds::InstanceHandle_t& writer,
+                           std::vector<std::string> partitions) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  partitions_[writer] = std::move(partitions);
+}
+
+void WriterPartitions::erase(const dds::InstanceHandle_t& writer) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  partitions_.erase(writer);
+}
+
+bool WriterPartitions::speaks_for(const dds::InstanceHandle_t& writer,
+                                  const std::string& robot) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = partitions_.find(writer);
+  return it != partitions_.end() && it->second.size() == 1 && it->second.front() == robot;
+}
+
+// Fast DDS reports a remote writer here before it matches any local reader, so a sample
+// never arrives from a writer whose partitions are unknown.
+class Participant::DiscoveryListener : public dds::DomainParticipantListener {
+ public:
+  explicit DiscoveryListener(WriterPartitions& partitions) : partitions_(partitions) {}
+  void on_publisher_discovery(dds::DomainParticipant*,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    using Status = eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERY_STATUS;
+    const dds::InstanceHandle_t handle(info.info.guid());
+    if (info.status == Status::DISCOVERED_WRITER || info.status == Status::CHANGED_QOS_WRITER) {
+      std::vector<std::string> names;
+      for (const auto& p : info.info.m_qos.m_partition) names.emplace_back(p.name());
+      partitions_.set(handle, std::move(names));
+    } else {
+      partitions_.erase(handle);
+    }
+  }
+
+ private:
+  WriterPartitions& partitions_;
+};
 
 Participant::Participant(const ParticipantOptions& options) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
@@ -78,20 +120,65 @@ Participant::Participant(const ParticipantOptions& options) {
     }
   }
   qos.name(options.name);
-  participant_ = factory->create_participant(static_cast<dds::DomainId_t>(domain_id_), qos);
-  if (!participant_) throw DdsError("cannot create the DDS participant '" + options.name + "'");
+  const std::string security_dir =
+      options.security_dir.empty() ? env_or("TACIT_SECURITY_DIR", "") : options.security_dir;
+  if (!security_dir.empty()) {
+    if (const auto missing = missing_security_plugins(); !missing.empty()) {
+      std::string names;
+      for (const auto& m : missing) names += (names.empty() ? "" : ", ") + m;
+      throw DdsError("DDS Security is on (" + security_dir +
+                     ") but this Fast DDS library lacks the builtin plugin(s) " + names +
+                     " (it was built without security; Debian's libfastrtps2.9 has them)");
+    }
+    identity_ = options.identity.empty()
+                    ? env_or("TACIT_SECURITY_IDENTITY", default_identity(options.name))
+                    : options.identity;
+    add_security_properties(security_files(security_dir, identity_), qos);
+    secure_ = true;
+  }
+  listener_ = std::make_unique<DiscoveryListener>(writer_partitions_);
+  participant_ = factory->create_participant(static_cast<dds::DomainId_t>(domain_id_), qos,
+                                             listener_.get(), dds::StatusMask::none());
+  if (!participant_) {
+    throw DdsError("cannot create the DDS participant '" + options.name + "'" +
+                   (secure_
+                        ? " with DDS Security identity '" + identity_ + "' from " + security_dir +
+                              " (Fast DDS says why above: a certificate, key, governance or "
+                              "permissions file it could not verify)"
+                        : std::string()));
+  }
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
-  if (!publisher_ || !subscriber_) throw DdsError("cannot create the DDS publisher/subscriber");
-  spdlog::debug("DDS participant '{}' on domain {} with profile '{}'", options.name, domain_id_,
-                profile_);
+  dds::SubscriberQos any = dds::SUBSCRIBER_QOS_DEFAULT;
+  any.partition().push_back("");   // writers in no partition: matched, then rejected per sample
+  any.partition().push_back("*");  // every robot's partition
+  any_partition_subscriber_ = participant_->create_subscriber(any);
+  if (!publisher_ || !subscriber_ || !any_partition_subscriber_) {
+    throw DdsError("cannot create the DDS publisher/subscriber");
+  }
+  spdlog::debug("DDS participant '{}' on domain {} with profile '{}'{}", options.name, domain_id_,
+                profile_, secure_ ? ", secure as " + identity_ : std::string());
 }
 
 Participant::~Participant() {
   if (participant_) {
     participant_->delete_contained_entities();
+    participant_->set_listener(nullptr);
     dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
   }
+}
+
+dds::Publisher* Participant::publisher_in(const std::string& partition) {
+  if (partition.empty()) return publisher_;
+  if (auto it = partition_publishers_.find(partition); it != partition_publishers_.end()) {
+    return it->second;
+  }
+  dds::PublisherQos qos = dds::PUBLISHER_QOS_DEFAULT;
+  qos.partition().push_back(partition.c_str());
+  dds::Publisher* p = participant_->create_publisher(qos);
+  if (!p) throw DdsError("cannot create a DDS publisher in partition " + partition);
+  partition_publishers_.emplace(partition, p);
+  return p;
 }
 
 dds::Topic* Participant::find_or_create_topic(const std::string& name, dds::TypeSupport type) {
@@ -108,20 +195,32 @@ dds::Topic* Participant::find_or_create_topic(const std::string& name, dds::Type
   return topic;
 }
 
-dds::DataWriter* Participant::make_writer(dds::Topic* topic, std::string_view profile) {
-  dds::DataWriter* w = publisher_->create_datawriter_with_profile(topic, std::string(profile));
+dds::DataWriter* Participant::make_writer(dds::Topic* topic, std::string_view profile,
+                                          const std::string& partition) {
+  dds::Publisher* publisher = publisher_in(partition);
+  dds::DataWriter* w = publisher->create_datawriter_with_profile(topic, std::string(profile));
   if (!w) {
-    throw DdsError("cannot create a writer on " + topic->get_name() + " with profile " +
-                   std::string(profile));
+    throw DdsError("cannot create a writer on " + topic->get_name() +
+                   (partition.empty() ? "" : " in partition " + partition) + " with profile " +
+                   std::string(profile) +
+                   (secure_ ? " (DDS Security: may identity '" + identity_ + "' write it?)" : ""));
   }
+  // Our own writers are not discovered: readers of this participant learn their partition
+  // here.
+  std::vector<std::string> partitions;
+  if (!partition.empty()) partitions.push_back(partition);
+  writer_partitions_.set(dds::InstanceHandle_t(w->guid()), std::move(partitions));
   return w;
 }
 
-dds::DataReader* Participant::make_reader(dds::Topic* topic, std::string_view profile) {
-  dds::DataReader* r = subscriber_->create_datareader_with_profile(topic, std::string(profile));
+dds::DataReader* Participant::make_reader(dds::Topic* topic, std::string_view profile,
+                                          bool any_partition) {
+  dds::Subscriber* subscriber = any_partition ? any_partition_subscriber_ : subscriber_;
+  dds::DataReader* r = subscriber->create_datareader_with_profile(topic, std::string(profile));
   if (!r) {
     throw DdsError("cannot create a reader on " + topic->get_name() + " with profile " +
-                   std::string(profile));
+                   std::string(profile) +
+                   (secure_ ? " (DDS Security: may identity '" + identity_ + "' read it?)" : ""));
   }
   return r;
 }

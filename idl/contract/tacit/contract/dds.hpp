@@ -18,8 +18,10 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "tacit/contract/topics.hpp"
 #include "tacit/contract/validate.hpp"
@@ -41,6 +43,24 @@ struct ParticipantOptions {
   std::string profile;        // empty: TACIT_DDS_PROFILE or "tacit_localhost"
   int domain_id = -1;         // <0: TACIT_DOMAIN_ID or 0
   std::string profiles_file;  // empty: TACIT_DDS_PROFILES or the shipped file
+  // DDS Security (security.hpp): the directory made by `deploy/tacit security init`; empty:
+  // TACIT_SECURITY_DIR, and when that is unset too, no security.
+  std::string security_dir;
+  std::string identity;  // empty: TACIT_SECURITY_IDENTITY or the name without "tacit_"
+};
+
+// The partitions of every writer this participant knows (from discovery, and its own), so a
+// reader of a robot-partitioned topic can tell which robot a writer may speak for.
+class WriterPartitions {
+ public:
+  void set(const dds::InstanceHandle_t& writer, std::vector<std::string> partitions);
+  void erase(const dds::InstanceHandle_t& writer);
+  // True when `writer` publishes in exactly one partition, named `robot`.
+  bool speaks_for(const dds::InstanceHandle_t& writer, const std::string& robot) const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::map<dds::InstanceHandle_t, std::vector<std::string>> partitions_;
 };
 
 template <typename Msg>
@@ -69,10 +89,14 @@ template <typename Msg>
 class Reader {
  public:
   Reader() = default;
-  Reader(dds::DataReader* reader) : reader_(reader) {}
+  // `bound`: for robot-partitioned topics, a sample counts only when its writer publishes
+  // in the partition of the sample's robot_id.
+  Reader(dds::DataReader* reader, const WriterPartitions* bound = nullptr)
+      : reader_(reader), bound_(bound) {}
 
   // Takes every available sample; calls on_sample(const Msg&) for each valid one and
-  // counts the invalid (non-finite, out-of-range, malformed) ones. Returns samples taken.
+  // counts the invalid (non-finite, out-of-range, malformed, or from a writer that may not
+  // speak for its robot) ones. Returns samples taken.
   template <typename F>
   int take(F&& on_sample) {
     int n = 0;
@@ -80,7 +104,7 @@ class Reader {
     while (reader_ && reader_->take_next_sample(&scratch_, &info) == ReturnCode::RETCODE_OK) {
       if (!info.valid_data) continue;
       ++n;
-      if (!is_valid(scratch_)) {
+      if (!is_valid(scratch_) || !from_its_robot(info)) {
         rejected_.fetch_add(1, std::memory_order_relaxed);
         continue;
       }
@@ -101,7 +125,15 @@ class Reader {
 
  private:
   using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+  bool from_its_robot(const dds::SampleInfo& info) const {
+    if constexpr (requires(const Msg& m) { m.robot_id(); }) {
+      return !bound_ || bound_->speaks_for(info.publication_handle, scratch_.robot_id());
+    } else {
+      return true;
+    }
+  }
   dds::DataReader* reader_ = nullptr;
+  const WriterPartitions* bound_ = nullptr;
   Msg scratch_{};
   std::atomic<std::uint64_t> rejected_{0};
 };
@@ -113,47 +145,66 @@ class Participant {
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
 
+  // On a robot-partitioned topic the writer publishes in `robot`'s partition (a writer made
+  // without a robot is in none, and every Tacit reader rejects its samples).
   template <typename Msg, typename PubSub>
   Writer<Msg> writer(const Topic<Msg, PubSub>& topic, std::string_view robot = {}) {
-    return Writer<Msg>(make_writer(topic_for(topic, robot), topic.writer_profile));
+    const std::string partition = topic.robot_partition ? std::string(robot) : std::string();
+    return Writer<Msg>(make_writer(topic_for(topic, robot), topic.writer_profile, partition));
   }
   template <typename Msg, typename PubSub>
   std::unique_ptr<Reader<Msg>> reader(const Topic<Msg, PubSub>& topic,
                                       std::string_view robot = {}) {
     return std::make_unique<Reader<Msg>>(
-        make_reader(topic_for(topic, robot), topic.reader_profile));
+        make_reader(topic_for(topic, robot), topic.reader_profile, topic.robot_partition),
+        topic.robot_partition ? &writer_partitions_ : nullptr);
   }
 
   // Deletes a reader this participant made (nothing is delivered to it any more).
   template <typename Msg>
   void close(std::unique_ptr<Reader<Msg>>& reader) {
-    if (reader && reader->raw()) subscriber_->delete_datareader(reader->raw());
+    if (reader && reader->raw()) {
+      const_cast<dds::Subscriber*>(reader->raw()->get_subscriber())
+          ->delete_datareader(reader->raw());
+    }
     reader.reset();
   }
 
   int domain_id() const { return domain_id_; }
   const std::string& profile() const { return profile_; }
+  bool secure() const { return secure_; }
+  const std::string& identity() const { return identity_; }  // secure participants only
   dds::DomainParticipant* raw() const { return participant_; }
 
  private:
   template <typename Msg, typename PubSub>
   dds::Topic* topic_for(const Topic<Msg, PubSub>& topic, std::string_view robot) {
-    if (topic.per_robot() && !valid_robot_id(robot)) {
+    if ((topic.per_robot() || (topic.robot_partition && !robot.empty())) &&
+        !valid_robot_id(robot)) {
       throw DdsError("invalid robot id '" + std::string(robot) + "' for topic " +
                      std::string(topic.pattern));
     }
     return find_or_create_topic(topic_name(topic, robot), dds::TypeSupport(new PubSub()));
   }
   dds::Topic* find_or_create_topic(const std::string& name, dds::TypeSupport type);
-  dds::DataWriter* make_writer(dds::Topic* topic, std::string_view profile);
-  dds::DataReader* make_reader(dds::Topic* topic, std::string_view profile);
+  dds::DataWriter* make_writer(dds::Topic* topic, std::string_view profile,
+                               const std::string& partition);
+  dds::DataReader* make_reader(dds::Topic* topic, std::string_view profile, bool any_partition);
+  dds::Publisher* publisher_in(const std::string& partition);
 
+  class DiscoveryListener;
+  std::unique_ptr<DiscoveryListener> listener_;
+  WriterPartitions writer_partitions_;
   dds::DomainParticipant* participant_ = nullptr;
   dds::Publisher* publisher_ = nullptr;
   dds::Subscriber* subscriber_ = nullptr;
+  dds::Subscriber* any_partition_subscriber_ = nullptr;  // readers of robot-partitioned topics
+  std::map<std::string, dds::Publisher*> partition_publishers_;
   std::map<std::string, dds::Topic*> topics_;
   int domain_id_ = 0;
   std::string profile_;
+  bool secure_ = false;
+  std::string identity_;
 };
 
 // Blocks until one of the attached readers has data, wake() is called, or the timeout.

@@ -19,6 +19,10 @@ struct Topic {
   std::string_view pattern;         // "{robot}" stands for the robot id
   std::string_view writer_profile;  // data_writer profile_name
   std::string_view reader_profile;  // data_reader profile_name
+  // A shared topic keyed by robot: each writer publishes in the DDS partition named after
+  // its robot, and readers take a sample only when its robot_id is that partition, so
+  // DDS Security permissions (topic + partition) decide who may speak for which robot.
+  bool robot_partition = false;
   bool per_robot() const { return pattern.find("{robot}") != std::string_view::npos; }
 };
 
@@ -38,13 +42,13 @@ inline constexpr Topic<TrainingSample, TrainingSamplePubSubType> kTrainingSample
     "robot/{robot}/training", "reliable_writer", "reliable_reader"};
 // agent -> team (keyed by robot_id)
 inline constexpr Topic<PoseEstimate, PoseEstimatePubSubType> kTeamPose{"team/pose", "pose_writer",
-                                                                       "pose_reader"};
+                                                                       "pose_reader", true};
 // agent -> viewers, recorder
 inline constexpr Topic<AgentStatus, AgentStatusPubSubType> kAgentStatus{
-    "agent/status", "telemetry_writer", "telemetry_reader"};
+    "agent/status", "telemetry_writer", "telemetry_reader", true};
 // agent -> viewers (keyed by robot_id)
 inline constexpr Topic<ParticleCloud, ParticleCloudPubSubType> kParticles{
-    "agent/particles", "telemetry_writer", "telemetry_reader"};
+    "agent/particles", "telemetry_writer", "telemetry_reader", true};
 // sim bridge -> viewers, evaluation
 inline constexpr Topic<SimTruth, SimTruthPubSubType> kSimTruth{"sim/truth", "telemetry_writer",
                                                                "telemetry_reader"};

@@ -162,7 +162,7 @@ Scenario Scenario::load(const std::string& path) {
 Scenario Scenario::from_config(const ConfigNode& root) {
   root.expect_only({"name", "clock", "sensing", "control_period_s", "physics_substeps", "episodes",
                     "episode_timeout_s", "seed", "attacking_team", "command_timeout_s", "ball",
-                    "robots", "objective", "evaluate", "camera"});
+                    "robots", "objective", "evaluate", "camera", "secure"});
   const FieldModel field = FieldModel::standard();
   Scenario s;
   s.file = root.file();
@@ -215,6 +215,8 @@ Scenario Scenario::from_config(const ConfigNode& root) {
     root.fail("objective", "must be score, reach_ball, pass_obstacle or reach_sideline, got '" +
                                objective + "'");
   }
+
+  s.secure = root.get_or<bool>("secure", false);
 
   const ConfigNode ball = root.child("ball");
   ball.expect_only({"start", "kick_speed_mps", "pass_speed_mps"});

@@ -99,6 +99,7 @@ struct Scenario {
   double command_timeout_s = 0.3;     // a robot stops when its commands are older (real time)
   Team attacking_team = Team::kBlue;  // whose goal ends an episode as a success
   Objective objective = Objective::kScore;
+  bool secure = false;             // DDS Security for every process the launcher starts
   double reach_ball_m = 0.22;      // kReachBall: robot centre to ball centre
   double pass_margin_m = 0.35;     // kPassObstacle: this far beyond the obstacle
   double corridor_min_y_m = 0.40;  // kReachSideline: |y| in [min, max]...
