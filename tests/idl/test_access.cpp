@@ -20,12 +20,13 @@ Perms sorted(Perms p) {
   return p;
 }
 
-TEST(Access, AnAgentWritesOnlyItsOwnRobotsCommandPoseStatusAndTrainingSamples) {
+TEST(Access, AnAgentWritesOnlyItsOwnRobotsCommandPoseStatusParticlesAndTrainingSamples) {
   const Grant g = grant_for({Role::kAgent, "r1"});
   EXPECT_EQ(sorted(g.publish), sorted({{topic_name(topics::kCommand, "r1"), ""},
                                        {topic_name(topics::kTrainingSample, "r1"), ""},
                                        {std::string(topics::kTeamPose.pattern), "r1"},
-                                       {std::string(topics::kAgentStatus.pattern), "r1"}}));
+                                       {std::string(topics::kAgentStatus.pattern), "r1"},
+                                       {std::string(topics::kParticles.pattern), "r1"}}));
   // It reads its own sensing and teleop, the team's poses (any robot's partition), the game.
   EXPECT_EQ(sorted(g.subscribe), sorted({{topic_name(topics::kSensing, "r1"), ""},
                                          {topic_name(topics::kTeleop, "r1"), ""},

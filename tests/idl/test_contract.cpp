@@ -163,7 +163,7 @@ TEST_F(ContractTest, PoseCommandTeleopStatusRoundTrip) {
   pc.tick(9);
   pc.x({0.1f, -0.5f});
   pc.y({0.2f, 0.7f});
-  auto gcloud = round_trip(topics::kParticles, pc);
+  auto gcloud = round_trip(topics::kParticles, pc, "r2");
   ASSERT_TRUE(gcloud);
   EXPECT_EQ(*gcloud, pc);
 }

@@ -32,6 +32,7 @@ const std::vector<TopicRule>& rules() {
       rule(topics::kTrainingSample, {kAgent}, {kTeleop}),
       rule(topics::kTeamPose, {kAgent}, {kAgent, kSim, kViewer}),
       rule(topics::kAgentStatus, {kAgent}, {kSim, kViewer}),
+      rule(topics::kParticles, {kAgent}, {kViewer}),
       rule(topics::kSimTruth, {kSim}, {kTeleop, kViewer, kEval}),
       rule(topics::kGameState, {kSim}, {kAgent, kTeleop, kViewer, kEval}),
       rule(topics::kSimControl, {kEval}, {kSim}),

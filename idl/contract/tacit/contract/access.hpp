@@ -6,13 +6,14 @@
 //
 // Identities (one per participant, one certificate each):
 //   sim           the sim bridge (or a robot bridge): sensing, truth, game state
-//   agent_<id>    robot <id>'s agent: its own command, pose, status, training samples
+//   agent_<id>    robot <id>'s agent: its own command, pose, status, particles, training
+//                 samples
 //   teleop_<id>   robot <id>'s teleop and recorder: its own teleop topic only
 //   viewer        reads what a viewer shows; writes nothing
 //   eval          the evaluation: resets and stops the sim over sim/control
-// On team/pose and agent/status (shared, keyed by robot) a writer publishes in the
-// partition named after its robot (topics.hpp, robot_partition), and an agent's
-// permission names that partition only.
+// On team/pose, agent/status and agent/particles (shared, keyed by robot) a writer
+// publishes in the partition named after its robot (topics.hpp, robot_partition), and an
+// agent's permission names that partition only.
 
 #include <optional>
 #include <string>

@@ -2,7 +2,8 @@
 // Every topic of Tacit, in one table: its name, its type, and the XML QoS profiles
 // (deploy/dds/tacit_profiles.xml) its writers and readers use. No topic name or QoS is
 // written anywhere else. Per-robot topics carry the robot id in the name so DDS Security
-// permissions can say who may write what.
+// permissions can say who may write what. A new topic also needs its writers and readers in
+// access.cpp (the DDS Security policy), or secure runs cannot use it.
 
 #include <string>
 #include <string_view>
