@@ -203,7 +203,10 @@ dds::DataWriter* Participant::make_writer(dds::Topic* topic, std::string_view pr
     throw DdsError("cannot create a writer on " + topic->get_name() +
                    (partition.empty() ? "" : " in partition " + partition) + " with profile " +
                    std::string(profile) +
-                   (secure_ ? " (DDS Security: may identity '" + identity_ + "' write it?)" : ""));
+                   (secure_ ? " (DDS Security: may identity '" + identity_ +
+                                  "' write it? Permissions signed before a topic was added need "
+                                  "deploy/tacit security init again)"
+                            : ""));
   }
   // Our own writers are not discovered: readers of this participant learn their partition
   // here.
@@ -220,7 +223,10 @@ dds::DataReader* Participant::make_reader(dds::Topic* topic, std::string_view pr
   if (!r) {
     throw DdsError("cannot create a reader on " + topic->get_name() + " with profile " +
                    std::string(profile) +
-                   (secure_ ? " (DDS Security: may identity '" + identity_ + "' read it?)" : ""));
+                   (secure_ ? " (DDS Security: may identity '" + identity_ +
+                                  "' read it? Permissions signed before a topic was added need "
+                                  "deploy/tacit security init again)"
+                            : ""));
   }
   return r;
 }
