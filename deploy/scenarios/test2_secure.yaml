@@ -5,7 +5,7 @@
 name: test2_secure
 secure: true
 clock: lockstep
-sensing: detections
+sensing: camera
 control_period_s: 0.1
 physics_substeps: 10
 episodes: 1
@@ -33,3 +33,6 @@ robots:
     config: agents/test2_defender.yaml
     start: {x: [0.6, 0.8], y: [-0.2, 0.2], theta_deg: [150, 210]}
     noise: {velocity_fraction: 0.05, odometry_fraction: 0.05, range_fraction: 0.05, bearing_deg: 2, detection_probability: 0.9, speed_scale: 1.0, turn_bias_deg_per_m: 0}
+evaluate:
+  defend:
+    - {robot: r3}

@@ -285,11 +285,16 @@ TEST(Security, AuthenticatedTeleopForR1CannotMoveR2) {
   EXPECT_TRUE(launch->wait_for(10s)) << run.log();
 }
 
-// Test 2 in the lockstep sim over `deploy/tacit eval`: the same seeded episodes, with and
-// without security, play out the same (security changes who may talk, not what is said).
+// Test 2 in the lockstep sim over `deploy/tacit eval` (detections sensing, to stay short):
+// the same seeded episodes, with and without security (the shipped scenario, and the same
+// file with `secure: true`), play out the same: security changes who may talk, not what is
+// said.
 TEST(Security, Test2PlaysTheSameEpisodesWithSecurityOn) {
   SecureRun run;
   ASSERT_EQ(run.init("r1,r2,r3"), 0) << run.init_log();
+  const std::string shipped = deploy_dir() + "/scenarios/test2_detections.yaml";
+  const std::string secured = run.dir + "/test2_detections_secure.yaml";
+  std::ofstream(secured) << "secure: true\n" << read_file(shipped);
   std::string rows[2];
   for (int secure = 0; secure < 2; ++secure) {
     const std::string out = run.dir + (secure ? "/eval_secure" : "/eval_open");
