@@ -27,10 +27,12 @@ TEST(Access, AnAgentWritesOnlyItsOwnRobotsCommandPoseStatusParticlesAndTrainingS
                                        {std::string(topics::kTeamPose.pattern), "r1"},
                                        {std::string(topics::kAgentStatus.pattern), "r1"},
                                        {std::string(topics::kParticles.pattern), "r1"}}));
-  // It reads its own sensing and teleop, the team's poses (any robot's partition), the game.
+  // It reads its own sensing and teleop, the team's poses and statuses (any robot's
+  // partition), the game.
   EXPECT_EQ(sorted(g.subscribe), sorted({{topic_name(topics::kSensing, "r1"), ""},
                                          {topic_name(topics::kTeleop, "r1"), ""},
                                          {std::string(topics::kTeamPose.pattern), "*"},
+                                         {std::string(topics::kAgentStatus.pattern), "*"},
                                          {std::string(topics::kGameState.pattern), ""}}));
 }
 

@@ -26,12 +26,12 @@ TopicRule rule(const T& topic, std::vector<Role> writers, std::vector<Role> read
 const std::vector<TopicRule>& rules() {
   using enum Role;
   static const std::vector<TopicRule> table = {
-      rule(topics::kSensing, {kSim}, {kAgent}),
+      rule(topics::kSensing, {kSim}, {kAgent, kViewer}),
       rule(topics::kCommand, {kAgent}, {kSim}),
       rule(topics::kTeleop, {kTeleop}, {kAgent}),
       rule(topics::kTrainingSample, {kAgent}, {kTeleop}),
       rule(topics::kTeamPose, {kAgent}, {kAgent, kSim, kViewer}),
-      rule(topics::kAgentStatus, {kAgent}, {kSim, kViewer}),
+      rule(topics::kAgentStatus, {kAgent}, {kAgent, kSim, kViewer}),
       rule(topics::kParticles, {kAgent}, {kViewer}),
       rule(topics::kSimTruth, {kSim}, {kTeleop, kViewer, kEval}),
       rule(topics::kGameState, {kSim}, {kAgent, kTeleop, kViewer, kEval}),
