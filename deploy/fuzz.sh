@@ -44,8 +44,10 @@ declare -A SEEDS=(
   [fuzz_condition]=""
   [fuzz_case_base]="$ROOT/deploy/casebases"
   [fuzz_training_log]=""
+  [fuzz_colour_table]="$ROOT/deploy/perception"
 )
-TARGETS=(fuzz_scenario fuzz_agent_config fuzz_condition fuzz_case_base fuzz_training_log)
+TARGETS=(fuzz_scenario fuzz_agent_config fuzz_condition fuzz_case_base fuzz_training_log
+  fuzz_colour_table)
 if [ -n "$ONLY" ]; then
   [ -n "${SEEDS[$ONLY]+x}" ] || die "no fuzz target '$ONLY' (one of: ${TARGETS[*]})"
   TARGETS=("$ONLY")

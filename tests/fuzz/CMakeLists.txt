@@ -1,7 +1,6 @@
 # libFuzzer targets, one per file parser (built only with TACIT_FUZZ=ON and clang++, in a
 # build dir of their own). Each target has a smoke test (label fuzz): a few seconds of
 # fuzzing from the shipped files, run by deploy/tacit test; deploy/fuzz.sh runs them longer.
-# TODO(colour table): a target for the camera's colour table parser once it lands.
 add_custom_target(tacit_fuzzers)
 set(TACIT_FUZZ_SMOKE_SECONDS 4 CACHE STRING "seconds of fuzzing per target in the smoke tests")
 
@@ -24,3 +23,4 @@ tacit_add_fuzzer(fuzz_agent_config SOURCES fuzz_agent_config.cpp LIBS tacit_agen
 tacit_add_fuzzer(fuzz_condition SOURCES fuzz_condition.cpp LIBS tacit_arbiter)
 tacit_add_fuzzer(fuzz_case_base SOURCES fuzz_case_base.cpp LIBS tacit_cbr)
 tacit_add_fuzzer(fuzz_training_log SOURCES fuzz_training_log.cpp LIBS tacit_casebase_builder)
+tacit_add_fuzzer(fuzz_colour_table SOURCES fuzz_colour_table.cpp LIBS tacit_perception)
