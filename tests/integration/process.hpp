@@ -9,10 +9,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -120,6 +122,27 @@ inline std::vector<pid_t> processes_with_env(const std::string& entry) {
         break;
       }
     }
+  }
+  return out;
+}
+
+// The processes whose environment contains `entry` that are still there after `timeout`
+// (every process must exit within 2 s of its launcher: the launcher may return while a child
+// is still in its last milliseconds of exiting), as "pid cmdline" lines; empty when none.
+inline std::string processes_left_with_env(
+    const std::string& entry, std::chrono::milliseconds timeout = std::chrono::milliseconds(2000)) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  std::vector<pid_t> left = processes_with_env(entry);
+  while (!left.empty() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    left = processes_with_env(entry);
+  }
+  std::string out;
+  for (const pid_t pid : left) {
+    std::ifstream in("/proc/" + std::to_string(pid) + "/cmdline", std::ios::binary);
+    std::string cmd((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::replace(cmd.begin(), cmd.end(), '\0', ' ');
+    out += std::to_string(pid) + " " + cmd + "\n";
   }
   return out;
 }

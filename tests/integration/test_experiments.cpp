@@ -75,7 +75,7 @@ TEST(Experiments, Test1ScoresAndJudgesR1InParallel) {
     EXPECT_LE(std::stod(row[6]), std::stod(row[7]) + 1e-9);
     EXPECT_GT(std::stod(row[7]), 0.0);
   }
-  EXPECT_TRUE(processes_with_env(run.domain_entry()).empty()) << "a process outlived the eval";
+  EXPECT_EQ(processes_left_with_env(run.domain_entry()), "") << "a process outlived the eval";
 }
 
 TEST(Experiments, Test2TwoLearntAttackersAgainstALearntDefender) {
@@ -97,7 +97,7 @@ TEST(Experiments, Test2TwoLearntAttackersAgainstALearntDefender) {
       EXPECT_EQ(row[6], "0");
     }
   }
-  EXPECT_TRUE(processes_with_env(run.domain_entry()).empty()) << "a process outlived the eval";
+  EXPECT_EQ(processes_left_with_env(run.domain_entry()), "") << "a process outlived the eval";
 }
 
 }  // namespace

@@ -311,7 +311,7 @@ TEST(Hostile, ExtremeNaNOutOfRangeAndWrongRobotSamplesChangeNothing) {
   const auto at = json.find("\"rejected_samples\": ");
   ASSERT_NE(at, std::string::npos) << json << read_file(log);
   EXPECT_GT(std::stoll(json.substr(at + 20)), 0) << "the sim counted no bad command";
-  EXPECT_TRUE(processes_with_env(run.domain_entry()).empty()) << "a process outlived the launch";
+  EXPECT_EQ(processes_left_with_env(run.domain_entry()), "") << "a process outlived the launch";
 }
 
 }  // namespace

@@ -47,7 +47,7 @@ TEST(Launch, ThreeRobotLockstepEpisodeEndsAndEveryProcessExits) {
   EXPECT_EQ(max_teammates["r3"], 0);  // alone in its team
   const std::string json = read_file(report);
   EXPECT_NE(json.find("\"episodes\": 1"), std::string::npos) << json;
-  EXPECT_TRUE(processes_with_env(run.domain_entry()).empty()) << "a process outlived the launch";
+  EXPECT_EQ(processes_left_with_env(run.domain_entry()), "") << "a process outlived the launch";
 }
 
 TEST(Launch, InvalidSamplesAreRejectedCountedAndNeverActedOn) {
@@ -130,7 +130,7 @@ TEST(Launch, CtrlCStopsEveryProcessCleanly) {
   const auto code = launch->wait_for(5s);
   ASSERT_TRUE(code) << "launch did not stop within 5 s of SIGINT\n" << run.log();
   EXPECT_EQ(*code, 130) << run.log();
-  EXPECT_TRUE(processes_with_env(run.domain_entry()).empty()) << "a process outlived the launch";
+  EXPECT_EQ(processes_left_with_env(run.domain_entry()), "") << "a process outlived the launch";
 }
 
 TEST(Launch, BadScenarioIsOneClearLineAndExitTwo) {
@@ -193,7 +193,7 @@ TEST(Eval, ReportsSeededEpisodesWithoutRestartingProcesses) {
   const std::string csv = read_file(out + "/episodes.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << csv;  // header + 3 episodes
   EXPECT_NE(read_file(out + "/report.json").find("\"episodes\": 3"), std::string::npos);
-  EXPECT_TRUE(processes_with_env(run.domain_entry()).empty()) << "a process outlived the eval";
+  EXPECT_EQ(processes_left_with_env(run.domain_entry()), "") << "a process outlived the eval";
 }
 
 TEST(Agent, BadConfigAndFlagsExitTwo) {
