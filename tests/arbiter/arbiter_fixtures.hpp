@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "allocation_counter.hpp"
 #include "tacit/cbr/builder.hpp"
 #include "tacit/cbr/case_base.hpp"
 #include "tacit/config.hpp"
@@ -19,8 +20,7 @@
 
 namespace tacit::arbiter::test {
 
-// Heap allocations made by this process so far (allocation_counter.cpp).
-long allocation_count();
+using tacit::testing::allocation_count;  // tests/common/allocation_counter.cpp
 
 // Builds a world model for robot r1 of the blue team (attacking +x) at time 10 s.
 class WorldBuilder {

@@ -4,34 +4,16 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <memory>
-#include <new>
 #include <random>
 
+#include "allocation_counter.hpp"
 #include "tacit/cbr/builder.hpp"
 #include "tacit/cbr/learnt_behavior.hpp"
 #include "tacit/cbr/retrieval.hpp"
 #include "tacit/units.hpp"
-
-// Counts heap allocations so a test can show that queries make none. GCC cannot see that
-// these replacements pair malloc with free, hence the pragma.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-namespace {
-std::atomic<long> g_allocations{0};
-}
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
 
 namespace tacit::cbr {
 namespace {
@@ -169,9 +151,9 @@ TEST(Retrieval, EmptyBadQueriesAndBadShapes) {
 }
 
 TEST(Retrieval, AllocationCounterWorks) {
-  const long before = g_allocations.load();
+  const long before = tacit::testing::allocation_count();
   const auto p = std::make_unique<int>(1);
-  EXPECT_EQ(g_allocations.load() - before, 1);
+  EXPECT_EQ(tacit::testing::allocation_count() - before, 1);
 }
 
 TEST(Retrieval, QueriesDoNotAllocate) {
@@ -184,12 +166,12 @@ TEST(Retrieval, QueriesDoNotAllocate) {
   std::vector<double> queries(3 * 1000);
   for (double& v : queries) v = u(rng);
   double sink = 0;
-  const long before = g_allocations.load();
+  const long before = tacit::testing::allocation_count();
   for (std::size_t i = 0; i < 1000; ++i) {
     const std::span<const double> q(queries.data() + 3 * i, 3);
     sink += index.nearest(q).distance + index.nearest_brute_force(q).distance;
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(tacit::testing::allocation_count() - before, 0);
   EXPECT_GT(sink, 0);
 }
 
@@ -231,12 +213,12 @@ TEST(LearntBehavior, DecideDoesNotAllocate) {
   std::vector<Sample> samples;
   for (int i = 0; i < 200; ++i) samples.push_back(sample(i * 7 % 250, (i * 37) % 360 - 180, 1, 0));
   const LearntBehavior behavior(build_case_base(Behavior::kGetObject, samples, {}));
-  const long before = g_allocations.load();
+  const long before = tacit::testing::allocation_count();
   double sink = 0;
   for (int i = 0; i < 1000; ++i) {
     sink += behavior.decide(Situation{.robot = {0, 0, 0.01 * i}, .object1 = {1, 0.5}}).distance;
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(tacit::testing::allocation_count() - before, 0);
   EXPECT_GE(sink, 0);
 }
 

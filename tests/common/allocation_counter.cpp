@@ -1,19 +1,19 @@
-// Counts heap allocations so a test can show that decide() makes none. GCC cannot see that
-// these replacements pair malloc with free, hence the pragma.
+// Counts heap allocations so a test can show that a hot path (a query, decide()) makes none.
+// Linked as a source into the test executables that need it: it replaces the global operator
+// new for that executable. GCC cannot see that these replacements pair malloc with free, hence
+// the pragma.
+
+#include "allocation_counter.hpp"
 
 #include <atomic>
 #include <cstdlib>
 #include <new>
 
-#include "arbiter_fixtures.hpp"
-
 namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
-long tacit::arbiter::test::allocation_count() {
-  return g_allocations.load(std::memory_order_relaxed);
-}
+long tacit::testing::allocation_count() { return g_allocations.load(std::memory_order_relaxed); }
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"
