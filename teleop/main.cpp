@@ -26,9 +26,6 @@ namespace msg = tacit::msg;
 namespace topics = tacit::contract::topics;
 using Clock = std::chrono::steady_clock;
 
-constexpr std::uint32_t kWarmUpEpisode =
-    tacit::msg::WARM_UP_EPISODE;  // the sim's throw-away first episode
-
 // What each behaviour's inputs are bound to while it is trained (Table I objects).
 std::map<std::string, std::string> default_bindings(teleop::Behavior b) {
   switch (b) {
@@ -268,7 +265,7 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
       if (g.phase() == msg::PHASE_FINISHED) finished = true;
     });
     truth->take([&](const msg::SimTruth& t) {
-      if (t.episode() == kWarmUpEpisode || shutdown_sent) return;
+      if (t.episode() == msg::WARM_UP_EPISODE || shutdown_sent) return;
       bool found = false;
       const teleop::TruthSnapshot snap = snapshot(t, o.robot, team, found);
       if (!found) return;

@@ -39,8 +39,6 @@ namespace msg = tacit::msg;
 namespace topics = tacit::contract::topics;
 namespace fs = std::filesystem;
 
-constexpr std::uint32_t kWarmUpEpisode =
-    tacit::msg::WARM_UP_EPISODE;       // the sim's throw-away first episode
 constexpr double kStaleAfter_s = 1.0;  // sim seconds after which an estimate is not drawn
 constexpr const char* kWindow = "tacit-viewer";
 
@@ -139,7 +137,7 @@ class GameModel {
     if (truth_) {
       const double dt = t.stamp() - truth_->stamp();
       if (dt > 1e-6 && dt < 1.0) tick_s_ = dt;
-      if (new_episode && truth_->episode() != kWarmUpEpisode) ended = truth_->episode();
+      if (new_episode && truth_->episode() != msg::WARM_UP_EPISODE) ended = truth_->episode();
     }
     // The first truth of an episode is sent after its first tick.
     if (new_episode) episode_start_s_ = t.stamp() - tick_s_;
@@ -149,7 +147,7 @@ class GameModel {
 
   // The episode being played (none during the warm-up or before any truth).
   std::optional<std::uint32_t> episode() const {
-    if (!truth_ || truth_->episode() == kWarmUpEpisode) return std::nullopt;
+    if (!truth_ || truth_->episode() == msg::WARM_UP_EPISODE) return std::nullopt;
     return truth_->episode();
   }
   double sim_time_s() const { return truth_ ? truth_->stamp() : 0.0; }
@@ -278,11 +276,11 @@ class CameraPanel {
     char header[128];
     std::snprintf(header, sizeof header, "%s camera  episode %s  t %.1f s  pan %.0f deg  %zu seen",
                   robot_.c_str(),
-                  episode_ == kWarmUpEpisode ? "warm-up" : std::to_string(episode_).c_str(), t,
-                  newest->head_pan() * 180.0 / kPi, detections_.sightings.size());
+                  episode_ == msg::WARM_UP_EPISODE ? "warm-up" : std::to_string(episode_).c_str(),
+                  t, newest->head_pan() * 180.0 / kPi, detections_.sightings.size());
     viewer::draw_camera_view(bgr, detections_, field_, header, frame_);
     if (window_) cv::imshow(window_name_, frame_);
-    if (!snapshots_.empty() && episode_ != kWarmUpEpisode && schedule_.due(episode_, t)) {
+    if (!snapshots_.empty() && episode_ != msg::WARM_UP_EPISODE && schedule_.due(episode_, t)) {
       const fs::path path =
           fs::path(snapshots_) / ("camera_" + robot_ + "_" + viewer::snapshot_name(episode_, t));
       if (auto err = viewer::write_png(path, frame_)) {
@@ -302,7 +300,7 @@ class CameraPanel {
   perception::Detector detector_;
   perception::Detections detections_;
   std::unique_ptr<contract::Reader<msg::RobotSensing>> reader_;
-  std::uint32_t episode_ = kWarmUpEpisode;
+  std::uint32_t episode_ = msg::WARM_UP_EPISODE;
   double episode_start_s_ = 0;
   cv::Mat frame_;
   int written_ = 0;
@@ -559,7 +557,7 @@ class ViewerApp {
 
   // One snapshot of the episode's last frame, with the referee's verdict when known.
   void end_episode(std::uint32_t episode, const std::optional<msg::GameState>& game) {
-    if (episode == kWarmUpEpisode || ended_.count(episode)) return;
+    if (episode == msg::WARM_UP_EPISODE || ended_.count(episode)) return;
     if (!last_of_episode_ || last_episode_ != episode) return;
     ended_.insert(episode);
     OutputWorker::Job job;
@@ -591,7 +589,7 @@ class ViewerApp {
   std::optional<msg::SimTruth> pending_truth_;
   cv::Mat window_frame_;
   std::optional<viewer::Snapshot> last_of_episode_;
-  std::uint32_t last_episode_ = kWarmUpEpisode;
+  std::uint32_t last_episode_ = msg::WARM_UP_EPISODE;
   std::set<std::uint32_t> ended_;
 };
 

@@ -20,20 +20,26 @@ inline Team opponent(Team t) { return t == Team::kBlue ? Team::kYellow : Team::k
 
 struct Landmark {
   int id = 0;
-  std::string name;          // e.g. "beacon_pink_yellow", "goal_yellow"
-  Vec2 position;             // m, field frame
-  std::string top_colour;    // colour names of the camera's colour table
+  std::string name;        // e.g. "beacon_pink_yellow", "goal_yellow"
+  Vec2 position;           // m, field frame
+  std::string top_colour;  // colour names of the camera's colour table
   std::string bottom_colour;
-  double radius_m = 0.05;    // visible half-width
+  double radius_m = 0.05;  // visible half-width
   double height_m = 0.20;
 };
 
 struct FieldModel {
-  double length_m = 2.0;        // along x, inside the walls
-  double width_m = 1.5;         // along y
-  double goal_width_m = 0.50;   // the mouth, along y
-  double goal_depth_m = 0.15;   // behind the goal line
+  double length_m = 2.0;       // along x, inside the walls
+  double width_m = 1.5;        // along y
+  double goal_width_m = 0.50;  // the mouth, along y
+  double goal_depth_m = 0.15;  // behind the goal line
   double wall_height_m = 0.10;
+  // White markings, drawn by the camera and the viewer alike: the centre circle, and a
+  // penalty area at each goal line.
+  double line_width_m = 0.025;
+  double centre_circle_radius_m = 0.18;
+  double penalty_area_depth_m = 0.30;       // from the goal line into the field
+  double penalty_area_half_width_m = 0.40;  // along y
   std::vector<Landmark> landmarks;
 
   // The field of the paper's experiments: four two-coloured beacons beside the side lines

@@ -10,10 +10,6 @@ namespace tacit::camera {
 
 namespace {
 
-constexpr double kLineWidth_m = 0.025;
-constexpr double kCentreCircle_m = 0.18;
-constexpr double kPenaltyDepth_m = 0.30;
-constexpr double kPenaltyHalfWidth_m = 0.40;
 constexpr double kTextureMargin_m = 0.40;
 constexpr double kWallSegment_m = 0.20;  // short, so the painter's order holds near robots
 constexpr double kPoleHalfWidth_m = 0.02;
@@ -70,20 +66,25 @@ void CameraRenderer::build_texture() {
     return cv::Point(static_cast<int>(std::lround((x - texture_x0_m_) / texture_res_m_)),
                      static_cast<int>(std::lround((y - texture_y0_m_) / texture_res_m_)));
   };
-  const int thick = std::max(1, static_cast<int>(std::lround(kLineWidth_m / texture_res_m_)));
+  const int thick =
+      std::max(1, static_cast<int>(std::lround(field_.line_width_m / texture_res_m_)));
   const cv::Scalar white(palette_.line);
   const double hl = field_.half_length(), hw = field_.half_width();
   // Boundary lines just inside the walls, the half-way line and the centre circle.
-  const double in = 0.5 * kLineWidth_m;
+  const double in = 0.5 * field_.line_width_m;
   cv::rectangle(texture_, px(-hl + in, -hw + in), px(hl - in, hw - in), white, thick);
   cv::line(texture_, px(0, -hw), px(0, hw), white, thick);
-  cv::circle(texture_, px(0, 0), static_cast<int>(std::lround(kCentreCircle_m / texture_res_m_)),
-             white, thick);
+  cv::circle(texture_, px(0, 0),
+             static_cast<int>(std::lround(field_.centre_circle_radius_m / texture_res_m_)), white,
+             thick);
   for (double s : {-1.0, 1.0}) {  // penalty areas
-    const double x0 = s * hl, x1 = s * (hl - kPenaltyDepth_m);
-    cv::line(texture_, px(x1, -kPenaltyHalfWidth_m), px(x1, kPenaltyHalfWidth_m), white, thick);
-    cv::line(texture_, px(x0, -kPenaltyHalfWidth_m), px(x1, -kPenaltyHalfWidth_m), white, thick);
-    cv::line(texture_, px(x0, kPenaltyHalfWidth_m), px(x1, kPenaltyHalfWidth_m), white, thick);
+    const double x0 = s * hl, x1 = s * (hl - field_.penalty_area_depth_m);
+    cv::line(texture_, px(x1, -field_.penalty_area_half_width_m),
+             px(x1, field_.penalty_area_half_width_m), white, thick);
+    cv::line(texture_, px(x0, -field_.penalty_area_half_width_m),
+             px(x1, -field_.penalty_area_half_width_m), white, thick);
+    cv::line(texture_, px(x0, field_.penalty_area_half_width_m),
+             px(x1, field_.penalty_area_half_width_m), white, thick);
   }
 }
 

@@ -179,8 +179,10 @@ void Renderer::draw_field(cv::Mat& img) const {
   // Lines: boundary, halfway line, centre circle and spot, penalty areas.
   cv::rectangle(img, P.to_px({-hl, hw}), P.to_px({hl, -hw}), colour::kLine, line, cv::LINE_AA);
   cv::line(img, P.to_px({0, hw}), P.to_px({0, -hw}), colour::kLine, line, cv::LINE_AA);
-  cv::circle(img, P.to_px({0, 0}), P.length_px(0.20), colour::kLine, line, cv::LINE_AA);
-  const double pa_depth = 0.30, pa_half = 0.32;
+  cv::circle(img, P.to_px({0, 0}), P.length_px(field_.centre_circle_radius_m), colour::kLine, line,
+             cv::LINE_AA);
+  const double pa_depth = field_.penalty_area_depth_m;
+  const double pa_half = field_.penalty_area_half_width_m;
   for (const double side : {-1.0, 1.0}) {
     cv::rectangle(img, P.to_px({side * hl, pa_half}), P.to_px({side * (hl - pa_depth), -pa_half}),
                   colour::kLine, line, cv::LINE_AA);
