@@ -7,8 +7,11 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
+#include <stdexcept>
 
 #include "tacit/contract/dds.hpp"
 #include "tacit/eval/judges.hpp"
@@ -86,9 +89,21 @@ class Progress {
 
 int run(const std::string& scenario_path, int episodes, std::uint64_t seed,
         const std::vector<std::uint64_t>& given_seeds, const std::string& out,
-        double episode_wall_timeout_s) {
+        double episode_wall_timeout_s, const std::string& trace_path) {
   if (!given_seeds.empty()) episodes = static_cast<int>(given_seeds.size());
   const sim::Scenario scenario = sim::Scenario::load(scenario_path);
+  // --trace: every truth frame of every episode, one object a line, so a person can see
+  // where each robot and the ball were (flushed at each episode's end).
+  std::FILE* trace = nullptr;
+  if (!trace_path.empty()) {
+    trace = std::fopen(trace_path.c_str(), "w");
+    if (!trace) {
+      throw std::runtime_error(
+          fmt::format("{}: cannot write: {}", trace_path, std::strerror(errno)));
+    }
+    std::fputs("# tacit-eval trace: truth of every tick; m, degrees, sim seconds\n", trace);
+    std::fputs("episode,stamp_s,object,x_m,y_m,theta_deg,holding_ball\n", trace);
+  }
   contract::Participant participant({.name = "tacit_eval"});
   auto control = participant.writer(topics::kSimControl);
   auto game = participant.reader(topics::kGameState);
@@ -149,6 +164,15 @@ int run(const std::string& scenario_path, int episodes, std::uint64_t seed,
       truth->take([&](const msg::SimTruth& t) {
         if (!running || t.episode() != row.episode) return;
         passes.on_truth(t);
+        if (trace) {
+          fmt::print(trace, "{},{:.2f},ball,{:.4f},{:.4f},,\n", k, t.stamp(), t.ball().x(),
+                     t.ball().y());
+          for (const auto& r : t.robots()) {
+            fmt::print(trace, "{},{:.2f},{},{:.4f},{:.4f},{:.1f},{:d}\n", k, t.stamp(),
+                       r.robot_id().to_string(), r.pose().x(), r.pose().y(),
+                       r.pose().theta() * 180 / 3.14159265358979, r.holding_ball() ? 1 : 0);
+          }
+        }
         if (scenario.evaluate.empty()) return;
         last_frame = to_frame(t);
         for (auto& j : parallel) j.on_frame(last_frame);
@@ -174,6 +198,7 @@ int run(const std::string& scenario_path, int episodes, std::uint64_t seed,
         ended = true;
       }
     }
+    if (trace) std::fflush(trace);
     if (!ended) break;
     row.passes = passes.passes();
     for (const auto& j : parallel) {
@@ -204,6 +229,7 @@ int run(const std::string& scenario_path, int episodes, std::uint64_t seed,
   stop.request_id(++request);
   stop.command(msg::SIM_SHUTDOWN);
   control.write(stop);
+  if (trace) std::fclose(trace);
 
   const eval::Summary summary = eval::summarise(rows, parallel_names, defend_names);
   eval::RunInfo info{scenario.name, seed, sim_seconds,
@@ -229,7 +255,7 @@ int run(const std::string& scenario_path, int episodes, std::uint64_t seed,
 int main(int argc, char** argv) {
   tacit::contract::install_shutdown_handler();
   CLI::App app{"tacit-eval: success rate of a configuration over seeded episodes"};
-  std::string scenario, out = "eval", log_level = "warn";
+  std::string scenario, out = "eval", log_level = "warn", trace;
   int episodes = 100;
   long long seed = 1;
   double timeout_s = 120;
@@ -242,12 +268,14 @@ int main(int argc, char** argv) {
                  "run exactly these episode seeds (from a report's rows: a replay)");
   app.add_option("--out", out, "directory for report.json and episodes.csv");
   app.add_option("--episode-wall-timeout-s", timeout_s, "give up on an episode after this");
+  app.add_option("--trace", trace, "write every truth frame to this CSV (where everything was)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error");
   CLI11_PARSE(app, argc, argv);
   spdlog::set_level(spdlog::level::from_str(log_level));
   spdlog::set_pattern("[%H:%M:%S.%e] [eval] [%l] %v");
   try {
-    return run(scenario, episodes, static_cast<std::uint64_t>(seed), given_seeds, out, timeout_s);
+    return run(scenario, episodes, static_cast<std::uint64_t>(seed), given_seeds, out, timeout_s,
+               trace);
   } catch (const tacit::ConfigError& e) {
     fmt::print(stderr, "tacit-eval: {}\n", e.what());
     return tacit::kExitBadInput;
