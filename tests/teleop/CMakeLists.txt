@@ -1,4 +1,5 @@
 add_subdirectory(log)
 add_subdirectory(input)
+add_subdirectory(demonstrator)
 add_subdirectory(casebase)
 add_subdirectory(viewer)

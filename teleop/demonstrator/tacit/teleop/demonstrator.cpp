@@ -106,13 +106,22 @@ DemoCommand Demonstrator::policy(const TruthSnapshot& seen) {
     }
     case Behavior::kMoveInParallel: {
       // Keep level with the teammate at the trained distance, facing up the field (Fig. 2d).
+      // A person keeps to the side of the teammate they are on (the run's first choice
+      // only while level with it), and crosses over only when that side has too little
+      // room left before the wall; short of room, they stay as far out as it allows.
       const Pose2* mate = nearest(seen.teammates, me.position());
       if (!mate) break;
+      const double dy = me.y - mate->y;
+      if (std::abs(dy) > 0.1) parallel_side_ = dy > 0 ? 1.0 : -1.0;
+      const double limit = field_.half_width() - 0.15;
+      auto room = [&](double s) {
+        return std::abs(std::clamp(mate->y + s * params_.parallel_distance_m, -limit, limit) -
+                        mate->y);
+      };
       double side = parallel_side_;
-      if (std::abs(mate->y + side * params_.parallel_distance_m) > field_.half_width() - 0.15) {
-        side = -side;  // that side is off the field
-      }
-      const Vec2 target{mate->x, mate->y + side * params_.parallel_distance_m};
+      if (room(side) < 0.5 * params_.parallel_distance_m) side = -side;
+      const Vec2 target{mate->x,
+                        std::clamp(mate->y + side * params_.parallel_distance_m, -limit, limit)};
       c = steer_to(me, target, theta_ref, 1.0);
       break;
     }

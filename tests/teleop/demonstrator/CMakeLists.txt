@@ -1,0 +1,3 @@
+tacit_add_test(test_demonstrator
+  SOURCES test_demonstrator.cpp
+  LIBS tacit_demonstrator)

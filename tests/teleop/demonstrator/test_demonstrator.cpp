@@ -1,0 +1,79 @@
+// The scripted trainer: it reacts late like a person, and in move in parallel it keeps to
+// the side of its teammate it is on, crossing over only when that side has no room.
+
+#include <gtest/gtest.h>
+
+#include "tacit/teleop/demonstrator.hpp"
+
+namespace tacit::teleop {
+namespace {
+
+DemonstratorParams quiet() {
+  DemonstratorParams p;
+  p.axis_noise = 0.0;  // no tremble: the commands are the policy's own
+  return p;
+}
+
+TruthSnapshot parallel_scene(double stamp_s, Pose2 me, Pose2 mate) {
+  TruthSnapshot s;
+  s.stamp_s = stamp_s;
+  s.trainee = me;
+  s.teammates = {mate};
+  return s;
+}
+
+TEST(Demonstrator, ReactsToWhatItSawAReactionDelayAgo) {
+  // Ticks of 1/8 s and a delay of 1/4 s, exact in binary, so no rounding decides the tick.
+  DemonstratorParams p = quiet();
+  p.reaction_delay_s = 0.25;
+  Demonstrator d(Behavior::kGetObject, FieldModel::standard(), p);
+  d.start_run(0.0);
+  TruthSnapshot s;
+  s.trainee = {0, 0, 0};
+  s.ball = {0.8, 0.0};  // straight ahead: no turn
+  for (int i = 0; i <= 3; ++i) {
+    s.stamp_s = 0.125 * i;
+    EXPECT_DOUBLE_EQ(d.command(s).turn, 0.0) << "tick " << i;
+  }
+  s.ball = {0.0, 0.8};  // from tick 4 to the left: the trainer turns two ticks later
+  for (int i = 4; i <= 5; ++i) {
+    s.stamp_s = 0.125 * i;
+    EXPECT_DOUBLE_EQ(d.command(s).turn, 0.0) << "tick " << i;
+  }
+  s.stamp_s = 0.125 * 6;
+  EXPECT_GT(d.command(s).turn, 0.5);
+}
+
+TEST(Demonstrator, MoveInParallelKeepsToTheSideItIsOn) {
+  for (double run_seed : {1.0, 2.0, 3.0, 4.0}) {
+    DemonstratorParams p = quiet();
+    p.reaction_delay_s = 0.0;
+    p.seed = static_cast<std::uint64_t>(run_seed);
+    Demonstrator d(Behavior::kMoveInParallel, FieldModel::standard(), p);
+    d.start_run(0.0);
+    // Level with the teammate, 0.3 m to its left, facing up the field: the trainer moves
+    // further left (strafe > 0 is to the robot's left), never across the teammate.
+    const DemoCommand c = d.command(parallel_scene(0.0, {-0.2, 0.0, 0}, {-0.2, -0.3, 0}));
+    EXPECT_GT(c.strafe, 0.3) << "seed " << run_seed;
+    // And to the right of it, it moves further right.
+    Demonstrator e(Behavior::kMoveInParallel, FieldModel::standard(), p);
+    e.start_run(0.0);
+    const DemoCommand f = e.command(parallel_scene(0.0, {-0.2, -0.3, 0}, {-0.2, 0.0, 0}));
+    EXPECT_LT(f.strafe, -0.3) << "seed " << run_seed;
+  }
+}
+
+TEST(Demonstrator, MoveInParallelCrossesOverWhenItsSideHasNoRoom) {
+  DemonstratorParams p = quiet();
+  p.reaction_delay_s = 0.0;
+  Demonstrator d(Behavior::kMoveInParallel, FieldModel::standard(), p);
+  d.start_run(0.0);
+  // The teammate walks 0.1 m from the left wall's corridor limit; the trainer, left of it,
+  // has no room there and goes round to its right (strafe < 0).
+  const double limit = FieldModel::standard().half_width() - 0.15;
+  const DemoCommand c = d.command(parallel_scene(0.0, {0.0, limit, 0}, {-0.5, limit - 0.15, 0}));
+  EXPECT_LT(c.strafe, 0.0);
+}
+
+}  // namespace
+}  // namespace tacit::teleop
