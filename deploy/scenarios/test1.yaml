@@ -37,6 +37,8 @@
 
 # Test 1 (sec. IV): R1 runs avoid object (nearest robot) and move in parallel (nearest
 # teammate); R2 gets the ball, then the enemy goal; R3 is stopped and works as an obstacle.
+# As in Fig. 3c, R3 stands in R1's way (the lane R1 takes beside R2), not in R2's: R1 avoids
+# it and then returns to its place beside R2.
 name: test1
 clock: lockstep
 sensing: detections
@@ -65,7 +67,7 @@ robots:
   - id: r3
     team: yellow
     config: agents/stopped.yaml
-    start: {x: [0.6, 0.8], y: [-0.2, 0.2], theta_deg: [150, 210]}
+    start: {x: [0.0, 0.5], y: [0.4, 0.6], theta_deg: [-180, 180]}
     noise: {velocity_fraction: 0.05, odometry_fraction: 0.05, range_fraction: 0.05, bearing_deg: 2, detection_probability: 0.9, speed_scale: 1.0, turn_bias_deg_per_m: 0}
 evaluate:
   parallel:
