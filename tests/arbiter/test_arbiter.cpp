@@ -177,6 +177,32 @@ TEST_F(ArbiterTest, SequenceAdvancesOnCompletionAndRestartsOnReset) {
   EXPECT_EQ(arbiter.sequence_step(0), 1u);
 }
 
+TEST_F(ArbiterTest, SequenceStepGoesBackWhenItsBackWhenHolds) {
+  auto controller = make(
+      "  - sequence:\n"
+      "      - {behavior: get_ball, until: has_ball}\n"
+      "      - {behavior: get_goal, until: \"goal_within(0.3)\", back_when: \"not has_ball\"}\n");
+  auto& arbiter = dynamic_cast<Arbiter&>(*controller);
+  const auto searching = WorldBuilder().ball({0.5, 0}).build();
+  const auto holding = WorldBuilder().holding_ball().build();
+  const auto at_goal = WorldBuilder({0.8, 0, 0}).holding_ball().build();
+
+  expect_command(arbiter.decide(holding), 0, 0, 1);  // step 2 at once: already holding
+  EXPECT_EQ(arbiter.sequence_step(0), 1u);
+  // The ball is lost on the way: back to getting it, for this period and until it is held.
+  expect_command(arbiter.decide(searching), 1, 0, 0);
+  EXPECT_EQ(arbiter.sequence_step(0), 0u);
+  expect_command(arbiter.decide(searching), 1, 0, 0);
+  EXPECT_EQ(arbiter.sequence_step(0), 0u);
+  expect_command(arbiter.decide(holding), 0, 0, 1);
+  EXPECT_EQ(arbiter.sequence_step(0), 1u);
+  // A finished sequence stays finished: back_when is only the current step's.
+  expect_command(arbiter.decide(at_goal), 0, 0, 0);
+  EXPECT_EQ(arbiter.sequence_step(0), 2u);
+  expect_command(arbiter.decide(searching), 0, 0, 0);
+  EXPECT_EQ(arbiter.sequence_step(0), 2u);
+}
+
 TEST_F(ArbiterTest, SequenceAndParallelBlend) {
   const auto arbiter = make(
       "  - sequence: [{behavior: get_ball, until: has_ball}, {behavior: get_goal, weight: 3}]\n"

@@ -150,6 +150,15 @@ TEST_F(ConfigErrorTest, StructuralMistakes) {
   EXPECT_EQ(e.key(), "layers[1].sequence[0].until");
   EXPECT_NE(std::string(e.what()).find("the steps after this one never run"), std::string::npos);
 
+  e = error_for("      - {behavior: get_ball, until: has_ball}\n",
+                "      - {behavior: get_ball, until: has_ball, back_when: \"not has_ball\"}\n");
+  EXPECT_EQ(e.key(), "layers[1].sequence[0].back_when");
+  EXPECT_NE(std::string(e.what()).find("no step before it"), std::string::npos);
+
+  e = error_for("      - {behavior: sideline}\n",
+                "      - {behavior: sideline, back_when: has_bal}\n");
+  EXPECT_EQ(e.key(), "layers[1].sequence[1].back_when");
+
   e = error_for("weight: 2", "weight: 0");
   EXPECT_EQ(e.key(), "layers[0].parallel[1].weight");
   EXPECT_EQ(e.line(), line("weight: 0"));

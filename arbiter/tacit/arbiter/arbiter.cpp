@@ -73,13 +73,17 @@ std::unique_ptr<Arbiter> Arbiter::from_config(const ConfigNode& root) {
       const std::vector<ConfigNode> steps = layer.child("sequence").elements();
       for (std::size_t i = 0; i < steps.size(); ++i) {
         const ConfigNode& s = steps[i];
-        s.expect_only({"behavior", "until", "weight"});
+        s.expect_only({"behavior", "until", "back_when", "weight"});
         Entry e;
         e.behavior = behavior_at(s);
         if (s.has("until")) {
           e.until = condition_at(s, "until");
         } else if (i + 1 < steps.size()) {
           s.fail("until", "missing: without it the steps after this one never run");
+        }
+        if (s.has("back_when")) {
+          if (i == 0) s.fail("back_when", "the first step has no step before it to go back to");
+          e.back_when = condition_at(s, "back_when");
         }
         e.weight = weight_at(s);
         l.entries.push_back(std::move(e));
@@ -138,6 +142,11 @@ void Arbiter::update_state(const ConditionContext& context) const noexcept {
       case LayerKind::kParallel:
         break;
       case LayerKind::kSequence:
+        if (s.step < layer.entries.size() && layer.entries[s.step].back_when &&
+            layer.entries[s.step].back_when->evaluate(context)) {
+          --s.step;  // the first step has no back_when, so step > 0 here
+          break;
+        }
         while (s.step < layer.entries.size() && layer.entries[s.step].until &&
                layer.entries[s.step].until->evaluate(context)) {
           ++s.step;

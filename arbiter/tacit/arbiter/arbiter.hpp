@@ -18,7 +18,7 @@
 //         - {behavior: sideline, when: "has_ball and not goal_within(1.0)"}
 //     - sequence:               # one step at a time; a step ends when its `until` holds
 //         - {behavior: get_ball, until: has_ball}
-//         - {behavior: get_goal, until: "goal_within(0.3)"}
+//         - {behavior: get_goal, until: "goal_within(0.3)", back_when: "not has_ball"}
 //     - override: {behavior: avoid, when: "obstacle_ahead(0.5)"}
 //   avoid_collision: {enabled: true}   # optional; see AvoidCollisionParams
 //
@@ -27,7 +27,9 @@
 //     triggered, keeps control until its `until` holds (default: until `when` no longer
 //     does). Sequences skip every step whose `until` holds (a step without `until` never
 //     ends; only the last may omit it); after the last step a sequence contributes nothing
-//     until reset().
+//     until reset(). A step with `back_when` (not the first) hands back to the step before
+//     it when that condition holds (e.g. the ball was lost on the way to the goal); the
+//     step before then runs for at least that period.
 //  2. If an override is triggered, the first such layer (in listed order) drives alone.
 //     Otherwise the command is the weighted average, axis by axis, of the active parallel
 //     members and of each sequence's current step (`weight`, default 1); the action (kick,
@@ -79,10 +81,11 @@ class Arbiter final : public Controller {
  private:
   enum class LayerKind { kParallel, kSequence, kOverride };
   struct Entry {
-    std::size_t behavior = 0;        // index into behaviors_
-    Condition when;                  // parallel: active; override: trigger; sequence: unused
-    std::optional<Condition> until;  // sequence: step done; override: release
-    double weight = 1;               // parallel and sequence
+    std::size_t behavior = 0;            // index into behaviors_
+    Condition when;                      // parallel: active; override: trigger; sequence: unused
+    std::optional<Condition> until;      // sequence: step done; override: release
+    std::optional<Condition> back_when;  // sequence: back to the step before
+    double weight = 1;                   // parallel and sequence
   };
   struct Layer {
     LayerKind kind = LayerKind::kParallel;
