@@ -167,6 +167,19 @@ bool poll_until(std::chrono::milliseconds timeout, F&& step) {
   return false;
 }
 
+// The most teammates each robot's status reported knowing, until the sim ends (or `timeout`).
+std::map<std::string, int> teammates_known_until_done(Observer& obs, ChildProcess& sim,
+                                                      std::chrono::milliseconds timeout) {
+  std::map<std::string, int> most{{"r1", 0}, {"r2", 0}, {"r3", 0}};
+  poll_until(timeout, [&] {
+    obs.statuses->take([&](const msg::AgentStatus& s) {
+      most[s.robot_id()] = std::max<int>(most[s.robot_id()], s.teammates_known());
+    });
+    return !sim.running();
+  });
+  return most;
+}
+
 #define SKIP_WITHOUT_NETNS()                                  \
   do {                                                        \
     if (const auto why = NetLab::unavailable(); !why.empty()) \
@@ -184,13 +197,7 @@ TEST(MultiHost, Test2AcrossHostsThroughTheDiscoveryServerPlaysAsOnOneMachine) {
   auto agents = run.agents();
   const std::string report = run.dir() + "/report.json";
   auto sim = run.sim({"--episodes", "3", "--seed", "5", "--report", report});
-  std::map<std::string, int> max_teammates;
-  poll_until(180s, [&] {
-    obs.statuses->take([&](const msg::AgentStatus& s) {
-      max_teammates[s.robot_id()] = std::max<int>(max_teammates[s.robot_id()], s.teammates_known());
-    });
-    return !sim->running();
-  });
+  const auto max_teammates = teammates_known_until_done(obs, *sim, 180s);
   const auto code = sim->wait_for(1s);
   ASSERT_TRUE(code) << "the sim did not finish\n" << run.logs();
   ASSERT_EQ(*code, 0) << run.logs();
@@ -198,8 +205,8 @@ TEST(MultiHost, Test2AcrossHostsThroughTheDiscoveryServerPlaysAsOnOneMachine) {
     EXPECT_EQ(a->wait_for(5s), 0) << "agent " << id << "\n" << run.logs();
     EXPECT_GT(run.lab().frames_to(id), 100) << "hardly anything reached " << id;
   }
-  EXPECT_EQ(max_teammates["r1"], 1);
-  EXPECT_EQ(max_teammates["r2"], 1);
+  EXPECT_EQ(max_teammates.at("r1"), 1);
+  EXPECT_EQ(max_teammates.at("r2"), 1);
   const std::string json = read_file(report);
   EXPECT_NE(json.find("\"episodes\": 3"), std::string::npos) << json;
 
@@ -225,17 +232,11 @@ TEST(MultiHost, Test2AcrossHostsWithMulticastDiscovery) {
   auto agents = run.agents();
   const std::string report = run.dir() + "/report.json";
   auto sim = run.sim({"--episodes", "2", "--seed", "5", "--report", report});
-  std::map<std::string, int> max_teammates;
-  poll_until(180s, [&] {
-    obs.statuses->take([&](const msg::AgentStatus& s) {
-      max_teammates[s.robot_id()] = std::max<int>(max_teammates[s.robot_id()], s.teammates_known());
-    });
-    return !sim->running();
-  });
+  const auto max_teammates = teammates_known_until_done(obs, *sim, 180s);
   ASSERT_EQ(sim->wait_for(1s), 0) << run.logs();
   for (auto& [id, a] : agents) EXPECT_EQ(a->wait_for(5s), 0) << id << "\n" << run.logs();
-  EXPECT_EQ(max_teammates["r1"], 1);
-  EXPECT_EQ(max_teammates["r2"], 1);
+  EXPECT_EQ(max_teammates.at("r1"), 1);
+  EXPECT_EQ(max_teammates.at("r2"), 1);
   EXPECT_NE(read_file(report).find("\"episodes\": 2"), std::string::npos);
 }
 
