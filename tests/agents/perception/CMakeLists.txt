@@ -9,3 +9,6 @@ target_include_directories(test_camera_localisation PRIVATE
 tacit_add_benchmark(bench_camera SOURCES bench_camera.cpp LIBS tacit_perception tacit_camera)
 target_include_directories(bench_camera PRIVATE
   "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/../localization")
+# The camera pipeline against the sim's detections model, scene by scene.
+tacit_add_test(test_camera_vs_detections SOURCES test_camera_vs_detections.cpp
+  LIBS tacit_perception tacit_camera)

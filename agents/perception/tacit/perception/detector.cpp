@@ -30,9 +30,20 @@ Detector::Detector(const FieldModel& field, const CameraModel& camera, const Col
   }
   for (int c : {robot_, orange_, pink_, yellow_, blue_})
     wanted_[static_cast<std::size_t>(c + 1)] = true;
+  // What a robot's feet stand on in the image: the carpet and its lines (or, with a table
+  // that lacks them, anything that is not a colour the detector looks for).
+  const int green = table_.index_of("green"), white = table_.index_of("white");
+  for (std::size_t l = 0; l < floor_.size(); ++l) {
+    floor_[l] = (green >= 0 || white >= 0)
+                    ? (static_cast<int>(l) == green + 1 || static_cast<int>(l) == white + 1)
+                    : !wanted_[l];
+  }
   runs_.reserve(4096);
   blobs_.reserve(64);
   bottom_.resize(static_cast<std::size_t>(camera_.width_px));
+  col_top_.resize(bottom_.size());
+  col_bottom_.resize(bottom_.size());
+  stretches_.reserve(16);
 }
 
 void Detector::detect(const cv::Mat& bgr, double head_pan_rad, Detections& out) {
@@ -137,22 +148,22 @@ double Detector::panel_range(double u, int v_top, int v_bottom, double z_top,
   return -1;
 }
 
+// A body blob may be several robots: one partly in front of another (their bodies meet in
+// the image), or two side by side. Each robot is a stretch of columns whose body spans the
+// same rows (a nearer robot reaches lower, and its top is lower too); a stretch wider than
+// one robot at its range is robots side by side. A robot partly hidden by a nearer one or
+// cut by the image's side has its centre half its width from its one whole edge.
 void Detector::find_robots(double pan, Detections& out) {
   const double h = camera_.height_m;
+  const int w = labels_.cols, rows = labels_.rows;
+  const double z_top = Appearance::robot_body_top_m - h;
+  const double z_bottom = Appearance::robot_body_bottom_m - h;
+  constexpr int kUnknown = -1;
+  int* top_of = col_top_.data();
+  int* bottom_of = col_bottom_.data();
+  constexpr int kStep_px = 2;  // rows: more than this between columns is another robot
   for (Blob& body : blobs_) {
     if (body.cls != robot_ || body.area < params_.min_robot_area_px) continue;
-    // The jersey: the band right above the body.
-    const cv::Rect band = cv::Rect(body.box.x, body.box.y - (body.box.height + 1) / 2,
-                                   body.box.width, (body.box.height + 1) / 2) &
-                          cv::Rect(0, 0, labels_.cols, labels_.rows);
-    int yellow = 0, blue = 0;
-    for (int v = band.y; v < band.y + band.height; ++v) {
-      const auto* row = labels_.ptr<std::uint8_t>(v);
-      for (int u = band.x; u < band.x + band.width; ++u) {
-        yellow += row[u] == yellow_ + 1;
-        blue += row[u] == blue_ + 1;
-      }
-    }
     body.used = true;
     for (Blob& b : blobs_) {
       if ((b.cls == yellow_ || b.cls == blue_) && !b.used &&
@@ -162,15 +173,115 @@ void Detector::find_robots(double pan, Detections& out) {
         b.used = true;  // a jersey (wider: it has run into a goal of its colour behind)
       }
     }
-    if (yellow == 0 && blue == 0) continue;  // whose is it? (jersey hidden)
-    const double r =
-        panel_range(body.cu, body.box.y, body.box.y + body.box.height,
-                    Appearance::robot_body_top_m - h, Appearance::robot_body_bottom_m - h);
-    if (!in_range(r)) continue;
-    const Team team = blue > yellow ? Team::kBlue : Team::kYellow;
-    const double bearing = wrap_angle(camera_.azimuth(body.cu, body.cv) + pan);
-    out.objects.push_back({false, team, bearing, r});
-    out.sightings.push_back({Sighting::Kind::kRobot, -1, team, body.box, bearing, r});
+    // Per column: the body's top and bottom rows (bottom unknown where the ball covers it).
+    const int x0 = body.box.x, x1 = body.box.x + body.box.width;
+    for (int u = x0; u < x1; ++u) top_of[u] = bottom_of[u] = kUnknown;
+    for (const Run& r : runs_) {
+      if (r.blob != body.label) continue;
+      for (int u = r.u0; u <= r.u1; ++u) {
+        if (top_of[u] == kUnknown) top_of[u] = r.v;
+        bottom_of[u] = std::max(bottom_of[u], r.v);
+      }
+    }
+    for (int u = x0; u < x1; ++u) {
+      const int b = bottom_of[u];
+      if (b >= 0 && b + 1 < rows && !floor_[labels_.at<std::uint8_t>(b + 1, u)]) {
+        bottom_of[u] = kUnknown;  // not standing on the carpet there: something covers it
+      }
+    }
+    // Stretches of columns.
+    std::vector<Stretch>& st = stretches_;
+    st.clear();
+    int last_top = kUnknown, last_bottom = kUnknown;
+    for (int u = x0; u < x1; ++u) {
+      if (top_of[u] == kUnknown) continue;
+      const bool step = !st.empty() && (std::abs(top_of[u] - last_top) > kStep_px ||
+                                        (bottom_of[u] != kUnknown && last_bottom != kUnknown &&
+                                         std::abs(bottom_of[u] - last_bottom) > kStep_px));
+      if (st.empty() || step || u > st.back().b + 1) {
+        st.push_back({u, u, top_of[u], bottom_of[u]});
+      } else {
+        Stretch& s = st.back();
+        s.b = u;
+        s.top = std::min(s.top, top_of[u]);
+        if (bottom_of[u] != kUnknown) s.bottom = std::max(s.bottom, bottom_of[u]);
+      }
+      last_top = top_of[u];
+      if (bottom_of[u] != kUnknown) last_bottom = bottom_of[u];
+    }
+    // Slivers, too narrow for a robot at their range (the smeared ends of a body, a robot
+    // all but hidden), join the neighbour they are closest to in rows.
+    auto range_of = [&](const Stretch& s) {
+      return panel_range(0.5 * (s.a + s.b + 1), s.top, s.bottom == kUnknown ? rows : s.bottom + 1,
+                         z_top, z_bottom);
+    };
+    for (std::size_t i = 0; i < st.size() && st.size() > 1;) {
+      const double r = range_of(st[i]);
+      const double min_width =
+          r > 0 ? std::max(3.0, 0.3 * camera_.fx() * 2 * Appearance::robot_half_width_m / r) : 3.0;
+      if (st[i].b - st[i].a + 1 >= min_width) {
+        ++i;
+        continue;
+      }
+      const bool has_l = i > 0, has_r = i + 1 < st.size();
+      const bool left = has_l && (!has_r || std::abs(st[i - 1].top - st[i].top) <=
+                                                std::abs(st[i + 1].top - st[i].top));
+      Stretch& n = left ? st[i - 1] : st[i + 1];
+      n.a = std::min(n.a, st[i].a);
+      n.b = std::max(n.b, st[i].b);
+      st.erase(st.begin() + static_cast<std::ptrdiff_t>(i));
+      i = 0;
+    }
+    for (std::size_t i = 0; i < st.size(); ++i) {
+      const Stretch& s = st[i];
+      if (s.bottom == kUnknown) continue;
+      const double uc = 0.5 * (s.a + s.b + 1);
+      const double r = panel_range(uc, s.top, s.bottom + 1, z_top, z_bottom);
+      if (!in_range(r)) continue;
+      const double width_px = camera_.fx() * 2 * Appearance::robot_half_width_m / r;
+      // Hidden on a side: by a nearer robot next to it (lower in the image), or the border.
+      const bool hidden_l =
+          s.a == 0 || (i > 0 && st[i - 1].b + 1 >= s.a && st[i - 1].bottom != kUnknown &&
+                       st[i - 1].bottom > s.bottom + kStep_px);
+      const bool hidden_r =
+          s.b == w - 1 || (i + 1 < st.size() && st[i + 1].a <= s.b + 1 &&
+                           st[i + 1].bottom != kUnknown && st[i + 1].bottom > s.bottom + kStep_px);
+      const int seen = s.b - s.a + 1;
+      // Side by side at the same range: as many robots as fit.
+      const int n =
+          (hidden_l || hidden_r) ? 1 : std::max(1, static_cast<int>(std::lround(seen / width_px)));
+      for (int k = 0; k < n; ++k) {
+        const double a = s.a + seen * static_cast<double>(k) / n;
+        const double b = s.a + seen * static_cast<double>(k + 1) / n;  // one past
+        double u = 0.5 * (a + b);
+        if (seen < width_px - 1 && hidden_l != hidden_r) {
+          u = hidden_l ? b - 0.5 * width_px : a + 0.5 * width_px;
+        }
+        // The jersey: the band right above this part of the body.
+        const int band_h = (s.bottom + 1 - s.top + 1) / 2;
+        const cv::Rect band =
+            cv::Rect(static_cast<int>(a), s.top - band_h,
+                     std::max(1, static_cast<int>(b) - static_cast<int>(a)), band_h) &
+            cv::Rect(0, 0, w, rows);
+        int yellow = 0, blue = 0;
+        for (int v = band.y; v < band.y + band.height; ++v) {
+          const auto* row = labels_.ptr<std::uint8_t>(v);
+          for (int c = band.x; c < band.x + band.width; ++c) {
+            yellow += row[c] == yellow_ + 1;
+            blue += row[c] == blue_ + 1;
+          }
+        }
+        if (yellow == 0 && blue == 0) continue;  // whose is it? (jersey hidden)
+        const Team team = blue > yellow ? Team::kBlue : Team::kYellow;
+        const double vc = 0.5 * (s.top + s.bottom + 1);
+        const double bearing = wrap_angle(camera_.azimuth(u, vc) + pan);
+        const cv::Rect box(static_cast<int>(a), s.top,
+                           std::max(1, static_cast<int>(b) - static_cast<int>(a)),
+                           s.bottom + 1 - s.top);
+        out.objects.push_back({false, team, bearing, r});
+        out.sightings.push_back({Sighting::Kind::kRobot, -1, team, box, bearing, r});
+      }
+    }
   }
 }
 

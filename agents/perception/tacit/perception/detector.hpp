@@ -95,12 +95,19 @@ class Detector {
     int blob = -1;
   };
   std::array<bool, 256> wanted_{};  // the labels blobs are found for
+  std::array<bool, 256> floor_{};   // the labels of the carpet (under a robot's body)
   cv::Mat labels_;
   std::vector<Run> runs_;
   std::vector<int> blob_of_root_;
   std::vector<double> sums_;
   std::vector<Blob> blobs_;
-  std::vector<int> bottom_;  // per column: a goal blob's lowest row
+  std::vector<int> bottom_;                // per column: a goal blob's lowest row
+  std::vector<int> col_top_, col_bottom_;  // per column: a robot body's top and bottom rows
+  struct Stretch {
+    int a, b;  // columns [a, b] of one robot's body
+    int top, bottom;
+  };
+  std::vector<Stretch> stretches_;
 };
 
 }  // namespace tacit::perception
