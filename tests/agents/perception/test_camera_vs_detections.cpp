@@ -60,7 +60,7 @@ struct Counts {
 struct Stats {
   // [kind][range bin]
   static constexpr int kBins = 4;
-  Counts ball[4][kBins], robot[4][kBins], landmark[4][kBins];
+  Counts ball[4][kBins], robot[4][kBins], beacon[4][kBins], goal[4][kBins];
   static int bin(double r) { return r < 0.5 ? 0 : r < 1.0 ? 1 : r < 2.0 ? 2 : 3; }
 };
 
@@ -252,11 +252,13 @@ void compare(Rig& rig, const Scene& s, SceneKind kind, std::uint64_t frame, Stat
     for (const auto& l : d.landmarks)
       if (l.landmark_id == lm.id) seen = &l;
     if (expected) {
-      Counts& c = st.landmark[k][Stats::bin(p.range)];
+      const bool goal = lm.name.rfind("goal_", 0) == 0;
+      Counts& c = (goal ? st.goal : st.beacon)[k][Stats::bin(p.range)];
       ++c.expected;
       if (seen) c.add_found(seen->range_m / p.range - 1, wrap_angle(seen->bearing_rad - p.bearing));
     } else if (seen) {
-      ++st.landmark[k][Stats::bin(polar_from(s.viewer, lm.position).range)].false_pos;
+      const bool goal = lm.name.rfind("goal_", 0) == 0;
+      ++(goal ? st.goal : st.beacon)[k][Stats::bin(polar_from(s.viewer, lm.position).range)].false_pos;
     }
   }
 }
@@ -306,7 +308,8 @@ class CameraVsDetections : public ::testing::Test {
     }
     print("ball", stats_.ball);
     print("robot", stats_.robot);
-    print("landmark", stats_.landmark);
+    print("beacon", stats_.beacon);
+    print("goal", stats_.goal);
   }
   static Stats stats_;
 };
