@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -190,6 +191,60 @@ TEST(Detector, FindsRobotsWithTheirTeamAndTakesNoJerseyForAGoal) {
             rig.field.landmarks[static_cast<std::size_t>(l.landmark_id)].name.rfind("goal", 0),
             std::string::npos);
       }
+    }
+  }
+}
+
+// Two robots whose bodies meet in the image, one partly in front of the other or both side
+// by side, are two sightings, each with its own team (one blob between them, with the
+// jerseys mixed, was what the detector reported).
+TEST(Detector, TellsApartRobotsWhoseBodiesMeetInTheImage) {
+  Rig rig;
+  const Pose2 pose{-0.6, 0.0, 0.0};
+  struct Case {
+    Vec2 a, b;  // relative to the viewer: x ahead, y left
+  };
+  for (const Case c : {Case{{0.6, 0.05}, {0.95, -0.12}},  // the farther one half hidden
+                       Case{{0.7, -0.06}, {1.1, 0.15}},   // the other way round
+                       Case{{0.8, 0.13}, {0.8, -0.13}},   // side by side, shoulder to shoulder
+                       Case{{1.2, 0.0}, {1.5, 0.2}}}) {   // farther away
+    for (const auto& [ta, tb] :
+         {std::pair{Team::kBlue, Team::kYellow}, std::pair{Team::kYellow, Team::kBlue},
+          std::pair{Team::kBlue, Team::kBlue}}) {
+      const Vec2 a = pose.to_world(c.a), b = pose.to_world(c.b);
+      const Detections d =
+          rig.look(pose, 0.0, std::nullopt, {{{a.x, a.y, 0.4}, ta}, {{b.x, b.y, -1.0}, tb}});
+      SCOPED_TRACE(::testing::Message()
+                   << "robots at " << c.a.x << "," << c.a.y << " and " << c.b.x << "," << c.b.y);
+      ASSERT_EQ(d.objects.size(), 2u);
+      for (const auto& [where, team] : {std::pair{a, ta}, std::pair{b, tb}}) {
+        const Polar truth = polar_from(pose, where);
+        const auto it =
+            std::min_element(d.objects.begin(), d.objects.end(), [&](const auto& x, const auto& y) {
+              return std::abs(wrap_angle(x.bearing_rad - truth.bearing)) <
+                     std::abs(wrap_angle(y.bearing_rad - truth.bearing));
+            });
+        EXPECT_EQ(it->team, team);
+        EXPECT_LE(std::abs(wrap_angle(it->bearing_rad - truth.bearing)), kBearingTolerance_rad);
+        EXPECT_LE(std::abs(it->range_m - truth.range), kRangeTolerance * truth.range);
+      }
+    }
+  }
+}
+
+// A robot holding the ball (the ball at its nose, in front of its body) is one robot.
+TEST(Detector, ARobotHoldingTheBallIsOneRobot) {
+  Rig rig;
+  const Pose2 pose{-0.6, 0.1, 0.0};
+  for (double dist : {0.5, 0.8, 1.2}) {
+    for (double heading : {kPi, kPi - 0.6, kPi + 0.9}) {
+      const Pose2 holder{pose.x + dist, pose.y, heading};
+      const Vec2 ball = holder.to_world({0.19, 0.0});
+      const Detections d = rig.look(pose, 0.0, ball, {{holder, Team::kYellow}}, 2.0);
+      int robots = 0, balls = 0;
+      for (const auto& o : d.objects) (o.is_ball ? balls : robots)++;
+      EXPECT_EQ(robots, 1) << "at " << dist << " m, heading " << heading;
+      EXPECT_EQ(balls, 1) << "at " << dist << " m, heading " << heading;
     }
   }
 }
