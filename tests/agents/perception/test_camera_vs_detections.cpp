@@ -258,7 +258,8 @@ void compare(Rig& rig, const Scene& s, SceneKind kind, std::uint64_t frame, Stat
       if (seen) c.add_found(seen->range_m / p.range - 1, wrap_angle(seen->bearing_rad - p.bearing));
     } else if (seen) {
       const bool goal = lm.name.rfind("goal_", 0) == 0;
-      ++(goal ? st.goal : st.beacon)[k][Stats::bin(polar_from(s.viewer, lm.position).range)].false_pos;
+      ++(goal ? st.goal : st.beacon)[k][Stats::bin(polar_from(s.viewer, lm.position).range)]
+            .false_pos;
     }
   }
 }
