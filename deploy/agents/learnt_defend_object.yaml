@@ -4,4 +4,4 @@ controller: learnt_behavior
 behavior:
   name: defend_object
   casebase: casebases/defend_object.csv
-  bind: {object1: own_goal, object2: nearest_opponent}
+  bind: {object1: own_goal, object2: ball}

@@ -2,7 +2,7 @@
 # an enemy has the ball; otherwise it stands.
 controller: arbiter
 behaviors:
-  defend: {name: defend_object, casebase: casebases/defend_object.csv, bind: {object1: own_goal, object2: nearest_opponent}}
+  defend: {name: defend_object, casebase: casebases/defend_object.csv, bind: {object1: own_goal, object2: ball}}
 layers:
   - parallel:
       - {behavior: defend, when: "enemy_has_ball"}

@@ -36,6 +36,7 @@ class ArbiterTest : public ::testing::Test {
     paths_["avoid"] = dir_.case_base("avoid.csv", Behavior::kAvoidObject, {0, -1, 0, 0});
     paths_["ram"] = dir_.case_base("ram.csv", Behavior::kAvoidObject, {1, 0, 0, 0});
     paths_["parallel"] = dir_.case_base("parallel.csv", Behavior::kMoveInParallel, {-1, 0, 0, 0});
+    paths_["defend"] = dir_.case_base("defend.csv", Behavior::kDefendObject, {0, 1, 0, 0});
   }
 
   // `layers` is YAML for the layers: list, indented by two spaces.
@@ -53,6 +54,8 @@ class ArbiterTest : public ::testing::Test {
         "  ram:      {name: avoid_object, casebase: {ram}, bind: {object: nearest_robot}}\n"
         "  parallel: {name: move_in_parallel, casebase: {parallel},"
         " bind: {object: nearest_teammate}}\n"
+        "  defend:   {name: defend_object, casebase: {defend},"
+        " bind: {object1: own_goal, object2: ball}}\n"
         "layers:\n" +
         layers + extra;
     for (const auto& [key, path] : paths_) text = fill(text, key, path);
@@ -122,6 +125,12 @@ TEST_F(ArbiterTest, MembersWithoutTheirObjectAreListedButLeftOut) {
 
   const Decision with_mate = arbiter->decide(WorldBuilder().teammate("r2", {0, 0.5, 0}).build());
   expect_command(with_mate, -0.5, 0.5, 0.25);
+}
+
+TEST_F(ArbiterTest, DefendObjectLooksForTheBallItDefendsAgainst) {
+  const auto arbiter = make("  - parallel: [{behavior: defend}]\n");
+  expect_command(arbiter->decide(WorldBuilder().build()), 0, 0, BoundBehavior::kSearchTurn);
+  expect_command(arbiter->decide(WorldBuilder().ball({0.5, 0}).build()), 0, 1, 0);
 }
 
 TEST_F(ArbiterTest, GetObjectLooksForAnUnknownObject) {
@@ -309,6 +318,22 @@ TEST_F(ArbiterTest, AvoidCollisionOverridesEverything) {
       "  - override: {behavior: ram, when: \"obstacle_ahead(0.5)\"}\n");
   expect_command(reckless->decide(WorldBuilder().ball({0.8, 0}).opponent({0.25, 0}).build()), 1, 0,
                  0);
+}
+
+TEST_F(ArbiterTest, AvoidCollisionReachesAsFarAsTheHeldBall) {
+  // A defender 38 cm ahead presses on the held ball: with the bare trigger distance (32 cm)
+  // the holder walks on into it; with ball_reach_m the collision is imminent and it passes.
+  const std::string layers = "  - parallel: [{behavior: get_ball}]\n";
+  const auto world = [] {
+    return WorldBuilder().holding_ball().opponent({0.38, 0}).teammate("r2", {0.9, 0, 0}).build();
+  };
+  const Decision bare = make(layers, "avoid_collision: {enabled: true}\n")->decide(world());
+  EXPECT_NE(bare.action, Action::kPass);
+  const auto reaching = make(layers, "avoid_collision: {enabled: true, ball_reach_m: 0.1}\n");
+  EXPECT_EQ(reaching->decide(world()).action, Action::kPass);
+  // Without the ball the reach does not apply: the robot walks on towards the ball.
+  EXPECT_GT(reaching->decide(WorldBuilder().ball({0.8, 0}).opponent({0.38, 0}).build()).forward,
+            0.5);
 }
 
 TEST_F(ArbiterTest, LearntBehaviorControllerIsAOneMemberParallelSet) {

@@ -114,8 +114,10 @@ BehaviorOutput BoundBehavior::decide(const world_model::WorldModel& world) const
   Decision& d = out.decision;
   const std::string_view name = cbr::behavior_name(learnt_.behavior());
   if (!known) {
-    // Get object looks for what it should get; the others have nothing to go on.
-    out.contributes = learnt_.behavior() == cbr::Behavior::kGetObject;
+    // Get object looks for what it should get, defend object for what it defends against
+    // (a trainer first turns to find the ball); the others have nothing to go on.
+    out.contributes = learnt_.behavior() == cbr::Behavior::kGetObject ||
+                      learnt_.behavior() == cbr::Behavior::kDefendObject;
     if (out.contributes) d.turn = kSearchTurn;
     d.explain({name, bound_object_, 1.0, -1, 0.0});
     return out;

@@ -48,7 +48,8 @@ class BoundBehavior {
   const std::string& label() const { return label_; }                // "get_object(ball)"
   const std::string& bound_object() const { return bound_object_; }  // "ball", "sideline"
 
-  // Turn command get object uses to look for an object it does not know about.
+  // Turn command get object and defend object use to look for an object they do not know
+  // about.
   static constexpr double kSearchTurn = 0.6;
 
  private:
