@@ -320,22 +320,6 @@ TEST_F(ArbiterTest, AvoidCollisionOverridesEverything) {
                  0);
 }
 
-TEST_F(ArbiterTest, AvoidCollisionReachesAsFarAsTheHeldBall) {
-  // A defender 38 cm ahead presses on the held ball: with the bare trigger distance (32 cm)
-  // the holder walks on into it; with ball_reach_m the collision is imminent and it passes.
-  const std::string layers = "  - parallel: [{behavior: get_ball}]\n";
-  const auto world = [] {
-    return WorldBuilder().holding_ball().opponent({0.38, 0}).teammate("r2", {0.9, 0, 0}).build();
-  };
-  const Decision bare = make(layers, "avoid_collision: {enabled: true}\n")->decide(world());
-  EXPECT_NE(bare.action, Action::kPass);
-  const auto reaching = make(layers, "avoid_collision: {enabled: true, ball_reach_m: 0.1}\n");
-  EXPECT_EQ(reaching->decide(world()).action, Action::kPass);
-  // Without the ball the reach does not apply: the robot walks on towards the ball.
-  EXPECT_GT(reaching->decide(WorldBuilder().ball({0.8, 0}).opponent({0.38, 0}).build()).forward,
-            0.5);
-}
-
 TEST_F(ArbiterTest, LearntBehaviorControllerIsAOneMemberParallelSet) {
   std::string solo_text =
       "controller: learnt_behavior\n"

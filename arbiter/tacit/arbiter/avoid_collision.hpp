@@ -18,11 +18,7 @@ struct AvoidCollisionParams {
   bool enabled = true;
   double trigger_distance_m = 0.32;  // centre to centre: ERS-7 bodies almost touching
   double cone_rad = 0.8;             // half-angle around the direction of motion
-  // Holding the ball, the ball sits ahead of the nose, so a robot blocking the way is met
-  // this much further out (0 = the bare trigger distance: a robot pressing on the held ball
-  // is then never "imminent" and the holder never passes).
-  double ball_reach_m = 0.0;
-  double pass_aligned_rad = 0.15;  // pass once the teammate is this well ahead
+  double pass_aligned_rad = 0.15;    // pass once the teammate is this well ahead
   double turn_gain = 1.5;
   static AvoidCollisionParams from_config(const ConfigNode& node);
 };

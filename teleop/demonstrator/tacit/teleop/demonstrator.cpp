@@ -142,18 +142,17 @@ DemoCommand Demonstrator::policy(const TruthSnapshot& seen) {
       const double along = rel.x * u.x + rel.y * u.y;  // > 0: on the goal side of the ball
       const double across = rel.x * n.x + rel.y * n.y;
       const double side = across >= 0 ? 1.0 : -1.0;
-      constexpr double kStandOff_m = 0.4, kContact_m = 0.26;
+      constexpr double kStandOff_m = 0.4, kContact_m = 0.3, kBody_m = 0.25;
       Vec2 target;
-      if (along < 0.15) {
-        // Behind or level with the ball: go round it, wide of the attacker.
+      if (along < -0.1) {
+        // Clearly behind the ball: go round it, wide of the attacker.
         target = b + 0.35 * u + (0.35 * side) * n;
-      } else if (along < kContact_m && std::abs(across) < 0.1) {
-        target = b;  // the ball is on us: push back at it
+      } else if (along < kContact_m && std::abs(across) < kBody_m) {
+        target = b;  // the ball is on us: push back at it, never give way
       } else {
-        // Onto the line, no further out than the stand-off, and no closer in than we are.
+        // Onto the line, no further out than the stand-off, and never backing off.
         const double out = std::max(kContact_m, std::min(kStandOff_m, 0.6 * len));
-        const double hold = std::clamp(along, kContact_m, out);
-        target = b + hold * u;
+        target = b + std::min(along, out) * u;
       }
       target.x = std::clamp(target.x, -field_.half_length() + 0.15, field_.half_length() - 0.15);
       target.y = std::clamp(target.y, -field_.half_width() + 0.15, field_.half_width() - 0.15);
