@@ -38,7 +38,7 @@ std::map<std::string, std::string> default_bindings(teleop::Behavior b) {
     case teleop::Behavior::kMoveInParallel:
       return {{"object", "nearest_teammate"}};
     case teleop::Behavior::kDefendObject:
-      return {{"object1", "own_goal"}, {"object2", "ball"}};
+      return {{"object1", "own_goal"}, {"object2", "nearest_opponent"}};
   }
   return {};
 }

@@ -4,7 +4,4 @@ controller: learnt_behavior
 behavior:
   name: defend_object
   casebase: casebases/defend_object.csv
-  bind: {object1: own_goal, object2: ball}
-# An unseen ball is forgotten after 1 s (then defend object turns to find it) rather than
-# defended against where it was.
-world_model: {ball_forget_s: 1.0}
+  bind: {object1: own_goal, object2: nearest_opponent}

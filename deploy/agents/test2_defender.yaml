@@ -1,12 +1,9 @@
-# Test 2 (sec. IV), defender R3: defend object (its own goal against the ball, which the
-# enemy carries) while an enemy has the ball, or while it does not know where the ball is
-# (defend object then turns to find it); otherwise it stands. An unseen ball is forgotten
-# after 1 s rather than defended against where it was.
+# Test 2 (sec. IV), defender R3: defend object (own goal against the nearest enemy) while
+# an enemy has the ball; otherwise it stands.
 controller: arbiter
 behaviors:
-  defend: {name: defend_object, casebase: casebases/defend_object.csv, bind: {object1: own_goal, object2: ball}}
+  defend: {name: defend_object, casebase: casebases/defend_object.csv, bind: {object1: own_goal, object2: nearest_opponent}}
 layers:
   - parallel:
-      - {behavior: defend, when: "enemy_has_ball or not ball_known"}
+      - {behavior: defend, when: "enemy_has_ball"}
 avoid_collision: {enabled: true}
-world_model: {ball_forget_s: 1.0}

@@ -126,39 +126,14 @@ DemoCommand Demonstrator::policy(const TruthSnapshot& seen) {
       break;
     }
     case Behavior::kDefendObject: {
-      // Block the ball (carried by the attacker) from our goal, facing it (Fig. 2e): get onto
-      // the ball-goal line on the goal side of the ball (round the attacker if behind it), up
-      // to a stand-off from the ball, and hold that ground: the dribbler walks into the block
-      // and has to stop; if it pushes in, push back at the ball. A function of where the goal
-      // and the ball are relative to the robot only: the defend object inputs (object1 own
-      // goal, object2 the ball).
-      const Vec2 g = field_.own_goal(seen.team);
-      const Vec2 b = seen.ball;
-      const Vec2 to_goal = g - b;
-      const double len = to_goal.norm();
-      const Vec2 u = len > 1e-6 ? (1.0 / len) * to_goal : Vec2{-forward_dir, 0.0};
-      const Vec2 n{-u.y, u.x};
-      const Vec2 rel = me.position() - b;
-      const double along = rel.x * u.x + rel.y * u.y;  // > 0: on the goal side of the ball
-      const double across = rel.x * n.x + rel.y * n.y;
-      const double side = across >= 0 ? 1.0 : -1.0;
-      constexpr double kStandOff_m = 0.4, kContact_m = 0.3, kBody_m = 0.25;
-      Vec2 target;
-      if (along < -0.1) {
-        // Clearly behind the ball: go round it, wide of the attacker.
-        target = b + 0.35 * u + (0.35 * side) * n;
-      } else if (along < kContact_m && std::abs(across) < kBody_m) {
-        target = b;  // the ball is on us: push back at it, never give way
-      } else {
-        // Onto the line, no further out than the stand-off, and never backing off.
-        const double out = std::max(kContact_m, std::min(kStandOff_m, 0.6 * len));
-        target = b + std::min(along, out) * u;
-      }
-      target.x = std::clamp(target.x, -field_.half_length() + 0.15, field_.half_length() - 0.15);
-      target.y = std::clamp(target.y, -field_.half_width() + 0.15, field_.half_width() - 0.15);
-      c = steer_to(me, target, (b - me.position()).angle(), 1.0);
-      // A run ends after a while, so the trainer sees many different starts.
-      if (seen.stamp_s - run_started_s_ > params_.defend_run_s) run_finished_ = true;
+      // Stand between the attacker and our goal, facing the attacker (Fig. 2e).
+      const Vec2 own_goal = field_.own_goal(seen.team);
+      const Pose2* attacker = nearest(seen.opponents, own_goal);
+      if (!attacker) break;
+      const Vec2 a = attacker->position();
+      Vec2 guard = own_goal + 0.4 * (a - own_goal);
+      guard.x = std::clamp(guard.x, -field_.half_length() + 0.15, field_.half_length() - 0.15);
+      c = steer_to(me, guard, (a - me.position()).angle(), 1.0);
       break;
     }
   }
