@@ -36,6 +36,7 @@ class ArbiterTest : public ::testing::Test {
     paths_["avoid"] = dir_.case_base("avoid.csv", Behavior::kAvoidObject, {0, -1, 0, 0});
     paths_["ram"] = dir_.case_base("ram.csv", Behavior::kAvoidObject, {1, 0, 0, 0});
     paths_["parallel"] = dir_.case_base("parallel.csv", Behavior::kMoveInParallel, {-1, 0, 0, 0});
+    paths_["defend"] = dir_.case_base("defend.csv", Behavior::kDefendObject, {0, 1, 0, 0});
   }
 
   // `layers` is YAML for the layers: list, indented by two spaces.
@@ -53,6 +54,8 @@ class ArbiterTest : public ::testing::Test {
         "  ram:      {name: avoid_object, casebase: {ram}, bind: {object: nearest_robot}}\n"
         "  parallel: {name: move_in_parallel, casebase: {parallel},"
         " bind: {object: nearest_teammate}}\n"
+        "  defend:   {name: defend_object, casebase: {defend},"
+        " bind: {object1: own_goal, object2: ball}}\n"
         "layers:\n" +
         layers + extra;
     for (const auto& [key, path] : paths_) text = fill(text, key, path);
@@ -122,6 +125,12 @@ TEST_F(ArbiterTest, MembersWithoutTheirObjectAreListedButLeftOut) {
 
   const Decision with_mate = arbiter->decide(WorldBuilder().teammate("r2", {0, 0.5, 0}).build());
   expect_command(with_mate, -0.5, 0.5, 0.25);
+}
+
+TEST_F(ArbiterTest, DefendObjectLooksForTheBallItDefendsAgainst) {
+  const auto arbiter = make("  - parallel: [{behavior: defend}]\n");
+  expect_command(arbiter->decide(WorldBuilder().build()), 0, 0, BoundBehavior::kSearchTurn);
+  expect_command(arbiter->decide(WorldBuilder().ball({0.5, 0}).build()), 0, 1, 0);
 }
 
 TEST_F(ArbiterTest, GetObjectLooksForAnUnknownObject) {
