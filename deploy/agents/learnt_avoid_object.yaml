@@ -5,3 +5,7 @@ behavior:
   name: avoid_object
   casebase: casebases/avoid_object.csv
   bind: {object: nearest_robot}
+# Beside the obstacle and past it, the camera (head scanning +-97 deg) loses it well before
+# the robot is 0.35 m past (pass_obstacle); with the default 2 s memory the behaviour then has
+# no object and the robot stands still short of the line. 4 s covers 0.6 m at full speed.
+world_model: {opponent_forget_s: 4.0}

@@ -13,7 +13,7 @@ ball:
 robots:
   - id: r1
     team: blue
-    config: agents/trainee.yaml
+    config: agents/trainee_avoid_object.yaml
     start: {x: [-0.85, -0.5], y: [-0.35, 0.35], theta_deg: [-20, 20]}
     noise: {velocity_fraction: 0.05, odometry_fraction: 0.05, range_fraction: 0.05, bearing_deg: 2, detection_probability: 0.9}
   - id: r3

@@ -462,6 +462,31 @@ TEST(World, RobotRobotContactsAreCounted) {
   EXPECT_EQ(w.collisions(), 0);
 }
 
+// Pass obstacle (issue 3): past the robot in the way by the margin without touching it.
+// A robot that brushes the obstacle and goes on past it has failed all the same.
+TEST(World, PassObstacleIsPassingWithoutContact) {
+  Scenario s = make_scenario(2);
+  s.robots[1].team = Team::kYellow;  // the obstacle, standing still
+  s.objective = Objective::kPassObstacle;
+  World w(FieldModel::standard(), s);
+  auto walk_by = [&](double lateral_m, double obstacle_heading_rad) {
+    w.reset_episode(1);
+    w.place({{-0.6, lateral_m, 0.0}, {0.0, 0.0, obstacle_heading_rad}}, {0.5, 0.6});
+    w.set_command(0, {1.0, 0.0, 0.0, Action::kNone});
+    EpisodeOutcome o = EpisodeOutcome::kRunning;
+    for (int k = 0; k < 100 && o == EpisodeOutcome::kRunning; ++k) o = w.tick();
+    return o;
+  };
+  EXPECT_EQ(walk_by(0.35, 0.0), EpisodeOutcome::kGoalFor);  // clear of it
+  EXPECT_EQ(w.collisions(), 0);
+  EXPECT_GT(w.robot_pose(0).x, 0.35 - 0.05);               // judged as soon as it is 0.35 m past
+  EXPECT_EQ(walk_by(0.0, 0.0), EpisodeOutcome::kFailed);   // into it
+  EXPECT_EQ(walk_by(0.16, 0.0), EpisodeOutcome::kFailed);  // brushing its side
+  EXPECT_EQ(w.collisions(), 1);
+  EXPECT_EQ(walk_by(0.22, kPi / 4), EpisodeOutcome::kFailed);  // its corner, turned
+  EXPECT_EQ(walk_by(0.22, 0.0), EpisodeOutcome::kGoalFor);     // the same gap, not turned
+}
+
 // Sensing with a noise-free camera: landmarks in view and only those.
 TEST(World, LandmarksOnlyInsideTheFieldOfView) {
   const FieldModel f = FieldModel::standard();

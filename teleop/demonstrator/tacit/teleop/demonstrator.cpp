@@ -82,17 +82,33 @@ DemoCommand Demonstrator::policy(const TruthSnapshot& seen) {
       break;
     }
     case Behavior::kAvoidObject: {
-      // Walk towards the enemy goal; sidestep a robot in the way (Fig. 2b).
+      // Walk on; step aside from a robot in the way, then walk past it (Fig. 2b). The trainer
+      // drives in the robot's frame and leaves the heading alone: avoid object sees only the
+      // obstacle's range and bearing (Table I), so what the trainer does must follow from
+      // those. A heading correction would depend on the robot's heading, which the case-base
+      // cannot see, and so would come back as a random turn.
+      // A robot closer than kAhead_m ahead (or beside, down to kBehind_m behind) with less
+      // than kClearance_m sideways, centre to centre, is in the way: ERS-7 bodies at any
+      // angle clear at 0.27 m, and the robot's belief of where the obstacle is can be
+      // 8 cm out. Stepping aside, the trainer goes on only while there is room: more than
+      // kStop_m ahead (full room kSlow_m further), or kSide_m sideways (full room at
+      // kClearance_m), and then at most at kForward.
+      constexpr double kAhead_m = 0.8, kBehind_m = 0.3, kClearance_m = 0.38;
+      constexpr double kStop_m = 0.35, kSlow_m = 0.4, kSide_m = 0.28, kForward = 0.6;
+      c.forward = 1.0;
       const Pose2* obstacle = nearest(seen.opponents, me.position());
-      c = steer_to(me, {enemy_goal.x, me.y}, theta_ref, 1.0);
-      if (obstacle) {
-        const Polar o = polar_from(me, obstacle->position());
-        if (o.range < 0.6 && std::abs(o.bearing) < 0.8) {
-          c.strafe = o.bearing >= 0 ? -1.0 : 1.0;
-          c.forward = o.range < 0.35 ? 0.1 : 0.4;
-        }
-        if (forward_dir * (me.x - obstacle->x) > 0.35) run_finished_ = true;  // passed it
+      if (!obstacle) break;
+      const Vec2 o = me.to_local(obstacle->position());  // x ahead, y to the left
+      const double side = std::abs(o.y);
+      if (o.x < kAhead_m && o.x > -kBehind_m && side < kClearance_m) {
+        // In the way (or about to be brushed in passing): step away from its side. Going
+        // by the gap rather than the bearing, a person keeps stepping until there is room.
+        c.strafe = o.y >= 0 ? -1.0 : 1.0;
+        const double room =
+            std::max((o.x - kStop_m) / kSlow_m, (side - kSide_m) / (kClearance_m - kSide_m));
+        c.forward = std::clamp(room, 0.0, 1.0) * kForward;
       }
+      if (forward_dir * (me.x - obstacle->x) > 0.35) run_finished_ = true;  // passed it
       break;
     }
     case Behavior::kGoSideline: {
