@@ -14,7 +14,10 @@ robots:
   - id: r1
     team: blue
     config: agents/trainee_avoid_object.yaml
-    start: {x: [-0.85, -0.5], y: [-0.35, 0.35], theta_deg: [-20, 20]}
+    # Wider than eval_avoid_object.yaml's starts: some runs begin close to the obstacle, or
+    # beside it, or turned further, so the case-base also covers a robot suddenly in the way
+    # (test 2: a teammate, a defender moving in).
+    start: {x: [-0.85, -0.25], y: [-0.45, 0.45], theta_deg: [-40, 40]}
     noise: {velocity_fraction: 0.05, odometry_fraction: 0.05, range_fraction: 0.05, bearing_deg: 2, detection_probability: 0.9}
   - id: r3
     team: yellow
