@@ -176,6 +176,23 @@ TEST(LearntBehaviors, GoSidelineReachesTheCorridorTowardsTheGoal) {
   EXPECT_GE(goals, 45) << "reached the corridor in " << goals << " of 50 starts";
 }
 
+// Issue 3: the shipped avoid object case-base, alone from 50 seeded starts (the scenario's
+// seed, not eval's), passes the stopped robot in its way by 0.35 m without touching it (a
+// contact fails the episode) in at least 95 % of them.
+TEST(LearntBehaviors, AvoidObjectPassesTheRobotInItsWayWithoutContact) {
+  LaunchRun run;
+  const std::string report = run.dir + "/report.json";
+  auto launch = run.launch("eval_avoid_object.yaml", {"--report", report});
+  const auto code = launch->wait_for(240s);
+  ASSERT_TRUE(code) << run.log();
+  ASSERT_EQ(*code, 0) << run.log();
+  const std::string json = read_file(report);
+  const auto episodes = std::stoi(json.substr(json.find("\"episodes\": ") + 12));
+  const auto goals = std::stoi(json.substr(json.find("\"goals\": ") + 9));
+  EXPECT_EQ(episodes, 50);
+  EXPECT_GE(goals, 48) << "passed without contact in " << goals << " of " << episodes;
+}
+
 // deploy/tacit eval: episodes reset over sim/control, reports agree, the last line is the
 // machine-readable summary.
 TEST(Eval, ReportsSeededEpisodesWithoutRestartingProcesses) {
