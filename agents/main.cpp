@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cstdlib>
 #include <deque>
 #include <map>
 
@@ -59,7 +60,16 @@ class TeamPoses {
     }
     if (!history_.count(p.robot_id()) && history_.size() >= kMaxTeammates) return;
     auto& h = history_[p.robot_id()];
-    h.push_back(p);
+    // Kept in tick order, one pose a tick: a teammate publishes its last poses again in
+    // lockstep (after a loss), so a tick may come twice or after a later one. Ticks far
+    // behind the newest are a new sim bridge: its history starts over.
+    if (!h.empty() && p.tick() + 5 < h.back().tick()) h.clear();
+    auto at = std::find_if(h.begin(), h.end(), [&](const auto& q) { return q.tick() >= p.tick(); });
+    if (at != h.end() && at->tick() == p.tick()) {
+      *at = p;  // the newest word for that tick
+      return;
+    }
+    h.insert(at, p);
     while (h.size() > 4) h.pop_front();
   }
   void forget(const std::string& id) { history_.erase(id); }
@@ -87,6 +97,19 @@ class TeamPoses {
       if (last + 3 >= tick && last < tick) return false;
     }
     return true;
+  }
+  // Lockstep: every robot answers every tick, so each teammate on the roster has a pose for
+  // `tick`. Returns the ids of those whose pose of `tick` has not come (empty: all there).
+  std::string missing_at(std::uint64_t tick) const {
+    std::string missing;
+    for (const auto& id : roster_) {
+      const auto it = history_.find(id);
+      const bool there = it != history_.end() &&
+                         std::any_of(it->second.begin(), it->second.end(),
+                                     [&](const msg::PoseEstimate& p) { return p.tick() == tick; });
+      if (!there) missing += (missing.empty() ? "" : ", ") + id;
+    }
+    return missing;
   }
   template <typename F>
   void for_each_at_or_before(std::uint64_t tick, F&& f) const {
@@ -207,11 +230,23 @@ int run(const std::string& robot, Team team, const std::string& config_path,
   std::deque<msg::RobotSensing> pending;
   using Clock = std::chrono::steady_clock;
   Clock::time_point waiting_for_mates_since{};  // epoch: not waiting
-  // How long to wait for live teammates' previous-tick poses: in lockstep long enough that a
-  // loaded machine does not change the run (a tick costs nothing while the sim waits anyway),
-  // in real time short, since the command must go out.
-  constexpr auto kMaxWaitForMatesLockstep = std::chrono::milliseconds(250);
+  // Teammates' previous-tick poses. In lockstep the agent waits for exactly those (every robot
+  // answers every tick, and a lost pose is published again, see kRepublishPosesAfter), so load
+  // never changes what it knows; the bound only catches a teammate gone for good, loudly, as
+  // the run then no longer replays. In real time the wait is short: the command must go out.
+  constexpr auto kMateGoneLockstep = std::chrono::seconds(10);
   constexpr auto kMaxWaitForMatesRealTime = std::chrono::milliseconds(30);
+  // Poses are best effort. In lockstep a robot that has answered and heard of no new tick for
+  // this long publishes its last two poses again (a teammate may still wait for either).
+  constexpr auto kRepublishPosesAfter = std::chrono::milliseconds(40);
+  std::deque<msg::PoseEstimate> recent_poses;
+  Clock::time_point republish_at{};
+  // For tests: TACIT_TEST_DROP_POSE_EVERY=N leaves out the first publication of every N-th
+  // tick's pose, as a lossy link would.
+  const char* drop_env = std::getenv("TACIT_TEST_DROP_POSE_EVERY");
+  const std::uint64_t drop_pose_every = drop_env ? std::strtoull(drop_env, nullptr, 10) : 0;
+  // Bounded waits that ran out, by kind: named in the last line.
+  int expired_roster = 0, expired_mates = 0, expired_trainer = 0;
   bool lockstep = false;
   constexpr double kMaxTeammateClockLead_s = 1.0;
   // The referee's game state names the players; without one (a real robot with no game
@@ -250,6 +285,13 @@ int run(const std::string& robot, Team team, const std::string& config_path,
     for (const auto& [id, at] : mate_heard_at) {  // wake when a teammate's lease ends
       const auto left = std::chrono::duration_cast<std::chrono::microseconds>(
           at + pose_lease - Clock::now() + std::chrono::milliseconds(1));
+      wait = std::clamp(left, std::chrono::microseconds(0), wait);
+    }
+    const bool republishing =
+        lockstep && !recent_poses.empty() && Clock::now() - stepped_at < kMateGoneLockstep;
+    if (republishing) {
+      const auto left = std::chrono::duration_cast<std::chrono::microseconds>(
+          republish_at - Clock::now() + std::chrono::milliseconds(1));
       wait = std::clamp(left, std::chrono::microseconds(0), wait);
     }
     waiter.wait(wait);
@@ -323,16 +365,40 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       }
       const auto now = Clock::now();
       const std::uint64_t first_tick = s.episode() != episode ? s.tick() : episode_first_tick;
-      // The referee's game state names the players (wait for it a little).
-      if (!roster_known && now - first_sensing_at < kMaxWaitForRoster) break;
-      // Teammates' previous-tick poses: a short wait keeps lockstep runs deterministic.
-      if (s.tick() > first_tick && !mates.have_tick(s.tick() - 1, first_tick)) {
+      // The referee's game state names the players (wait for it a little; in lockstep the sim
+      // has it acknowledged before the first episode).
+      if (!roster_known) {
+        if (now - first_sensing_at < kMaxWaitForRoster) break;
+        if (expired_roster++ == 0) {
+          spdlog::warn("agent {}: no game state (roster) {} ms after the first sensing: going on",
+                       robot, kMaxWaitForRoster.count());
+        }
+      }
+      // Teammates' previous-tick poses (in the sim's warm-up, discovery may still lose some:
+      // a short wait there, as in real time).
+      const bool exact = lockstep && s.episode() != msg::WARM_UP_EPISODE;
+      const std::string missing = s.tick() <= first_tick ? std::string()
+                                  : exact                ? mates.missing_at(s.tick() - 1)
+                                  : mates.have_tick(s.tick() - 1, first_tick)
+                                      ? std::string()
+                                      : std::string("a teammate");
+      if (!missing.empty()) {
         if (waiting_for_mates_since == Clock::time_point{}) waiting_for_mates_since = now;
         if (now - waiting_for_mates_since <
-            (lockstep ? kMaxWaitForMatesLockstep : kMaxWaitForMatesRealTime)) {
+            (exact ? std::chrono::duration_cast<Clock::duration>(kMateGoneLockstep)
+                   : std::chrono::duration_cast<Clock::duration>(kMaxWaitForMatesRealTime))) {
           break;
         }
-        spdlog::debug("agent {}: tick {} without every teammate's previous pose", robot, s.tick());
+        ++expired_mates;
+        if (exact) {
+          spdlog::error(
+              "agent {}: tick {}: no pose of tick {} from {} after {} s: going on without it; "
+              "this lockstep run no longer replays",
+              robot, s.tick(), s.tick() - 1, missing, kMateGoneLockstep.count());
+        } else {
+          spdlog::debug("agent {}: tick {} without every teammate's previous pose", robot,
+                        s.tick());
+        }
       }
       waiting_for_mates_since = Clock::time_point{};
       // A scripted trainer in lockstep answers every tick: wait for its command.
@@ -342,7 +408,10 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       if ((scripted || (expected && !trainer)) && (!trainer || trainer->tick() < s.tick())) {
         if (waiting_for_trainer_since == Clock::time_point{}) waiting_for_trainer_since = now;
         if (now - waiting_for_trainer_since < max_wait_for_trainer) break;
-        spdlog::debug("agent {}: tick {} without the trainer's command", robot, s.tick());
+        ++expired_trainer;
+        spdlog::log(lockstep ? spdlog::level::warn : spdlog::level::debug,
+                    "agent {}: tick {} without the trainer's command after {} ms: going on", robot,
+                    s.tick(), max_wait_for_trainer.count());
       }
       waiting_for_trainer_since = Clock::time_point{};
       pending.pop_front();
@@ -401,7 +470,15 @@ int run(const std::string& robot, Team team, const std::string& config_path,
         pose.ball_y(ball->position.y);
         pose.ball_age(static_cast<float>(core.world().ball_age_s()));
       }
-      pose_out.write(pose);
+      if (drop_pose_every == 0 || s.tick() % drop_pose_every != 0) {
+        pose_out.write(pose);
+      } else {
+        spdlog::debug("agent {}: tick {}: pose left out (TACIT_TEST_DROP_POSE_EVERY)", robot,
+                      s.tick());
+      }
+      recent_poses.push_back(pose);
+      if (recent_poses.size() > 2) recent_poses.pop_front();
+      republish_at = Clock::now() + kRepublishPosesAfter;
 
       msg::MotionCommand cmd;
       cmd.robot_id(robot);
@@ -415,11 +492,12 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       if (spdlog::should_log(spdlog::level::trace)) {
         std::string why;
         for (std::size_t i = 0; i < d.activation_count; ++i) {
-          why += fmt::format(" {}({})w{:.2f}#{}", d.activations[i].name,
-                             d.activations[i].bound_object, d.activations[i].weight,
-                             d.activations[i].case_id);
+          why +=
+              fmt::format(" {}({})w{:.2f}#{}", d.activations[i].name, d.activations[i].bound_object,
+                          d.activations[i].weight, d.activations[i].case_id);
         }
-        spdlog::trace("tick {} holding {} behaviours{}", s.tick(), core.world().holding_ball(), why);
+        spdlog::trace("tick {} holding {} behaviours{}", s.tick(), core.world().holding_ball(),
+                      why);
       }
       spdlog::trace("tick {} pose {} {} {} cmd {} {} {} {} mates {} ball {}", s.tick(), est.pose.x,
                     est.pose.y, est.pose.theta, cmd.forward(), cmd.strafe(), cmd.turn(),
@@ -463,11 +541,19 @@ int run(const std::string& robot, Team team, const std::string& config_path,
             training_sample(core, s, cmd, trainer->behavior().to_string(), ++training_seq));
       }
     }
+    if (republishing && Clock::now() >= republish_at) {
+      for (const auto& p : recent_poses) pose_out.write(p);
+      republish_at = Clock::now() + kRepublishPosesAfter;
+    }
   }
   const auto rejected =
       sensing->rejected() + team_poses->rejected() + game->rejected() + teleop->rejected();
-  spdlog::info("agent {}: {} after tick {}; {} invalid samples rejected", robot,
-               finished ? "game finished" : "stopped", last_tick, rejected);
+  const int expired = expired_roster + expired_mates + expired_trainer;
+  spdlog::log(expired > 0 && lockstep ? spdlog::level::warn : spdlog::level::info,
+              "agent {}: {} after tick {}; {} invalid samples rejected; waits run out: {} "
+              "(roster {}, teammates' poses {}, trainer {})",
+              robot, finished ? "game finished" : "stopped", last_tick, rejected, expired,
+              expired_roster, expired_mates, expired_trainer);
   return 0;
 }
 
