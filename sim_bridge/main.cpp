@@ -90,6 +90,8 @@ class SimBridge {
       r.seed = reset_seed_ ? *reset_seed_ : sim::episode_seed(seed, e);
       reset_seed_.reset();
       world_.reset_episode(r.seed);
+      episode_seed_ = r.seed;
+      episode_first_tick_ = tick_;
       publish_game(r, msg::PHASE_RUNNING, "kick-off");
       r.outcome = scenario_.clock == sim::ClockMode::kLockstep ? run_lockstep(r) : run_realtime(r);
       r.reset = r.outcome == sim::EpisodeOutcome::kRunning && reset_seed_.has_value();
@@ -117,11 +119,12 @@ class SimBridge {
   }
 
   bool stopped_on_request() const { return stop_; }
-  // Waits until every agent has the last game state ('finished'), at most `timeout`.
-  void flush_game_state(std::chrono::milliseconds timeout) {
-    game_out_.raw()->wait_for_acknowledgments(
-        eprosima::fastrtps::Duration_t(static_cast<int32_t>(timeout.count() / 1000),
-                                       static_cast<uint32_t>((timeout.count() % 1000) * 1000000)));
+  // Waits until every reader has the last game state, at most `timeout`; false if one has not.
+  bool flush_game_state(std::chrono::milliseconds timeout) {
+    return game_out_.raw()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+               static_cast<int32_t>(timeout.count() / 1000),
+               static_cast<uint32_t>((timeout.count() % 1000) * 1000000))) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
   }
   // Controlled mode: every episode starts on a reset request from sim/control (an
   // evaluation chooses the seeds); the sim waits for it between episodes.
@@ -145,12 +148,17 @@ class SimBridge {
     warm.episode = kWarmUpEpisode;
     warm.seed = seed;
     world_.reset_episode(seed);
+    episode_seed_ = seed;
+    episode_first_tick_ = tick_;
     std::vector<int> expected(scenario_.robots.size(), 0), known(scenario_.robots.size(), -1);
     for (std::size_t i = 0; i < scenario_.robots.size(); ++i) {
       for (const auto& other : scenario_.robots) {
         expected[i] += other.team == scenario_.robots[i].team && other.id != scenario_.robots[i].id;
       }
     }
+    // The agents learn the roster (whom to wait for) and the clock from the game state; it is
+    // acknowledged by every reader before the first episode (below).
+    publish_game(warm, msg::PHASE_RUNNING, "warm-up");
     const auto started = Clock::now();
     for (int ticks = 0;; ++ticks) {
       status_in_->take([&](const msg::AgentStatus& st) {
@@ -158,8 +166,9 @@ class SimBridge {
         if (i >= 0) known[static_cast<std::size_t>(i)] = st.teammates_known();
       });
       if (ticks >= 3 && known == expected) break;
-      if (Clock::now() - started > std::chrono::seconds(10)) {
-        spdlog::warn("warm-up: not every agent sees its whole team after 10 s; going on");
+      if (Clock::now() - started > std::chrono::seconds(10) || tick_ + 1 >= kFirstEpisodeTick) {
+        spdlog::warn("warm-up: not every agent sees its whole team after 10 s ({} ticks); going on",
+                     tick_);
         break;
       }
       run_lockstep(warm, /*max_ticks=*/1);
@@ -167,6 +176,12 @@ class SimBridge {
     }
     spdlog::debug("warm-up done after {} ticks", tick_);
     participant_.close(status_in_);  // only the warm-up needs the agents' status
+    if (!flush_game_state(std::chrono::milliseconds(5000))) {
+      spdlog::warn("warm-up: the game state is not acknowledged by every reader after 5 s");
+    }
+    // How long the warm-up took depends on discovery, not on the seed: the episodes start at
+    // the same tick whatever it was, so their stamps are the same run to run.
+    tick_ = kFirstEpisodeTick;
   }
 
   // Returns false when the run must end instead (shutdown).
@@ -301,7 +316,8 @@ class SimBridge {
     previous_pan_[i] = f.head_pan_rad;
     scene.others = others_;
     scene.ball = world_.ball_position();
-    scene.frame_seed = tick_ * scenario_.robots.size() + i;
+    // The episode's own noise, whatever ran before it: an episode replays alone.
+    scene.frame_seed = episode_seed_ + (tick_ - episode_first_tick_) * scenario_.robots.size() + i;
     camera_->render(scene, frame_);
     auto& image = s.image();
     image.width(static_cast<std::uint16_t>(frame_.cols));
@@ -340,6 +356,13 @@ class SimBridge {
         stop_ = true;
         end = true;
       } else if (c.command() == msg::SIM_RESET) {
+        // A request asked again (its sender did not hear the kick-off yet) is not a new one.
+        if (last_reset_ && last_reset_->first == c.request_id() &&
+            last_reset_->second == c.seed()) {
+          spdlog::debug("sim control: reset {} again: already done", c.request_id());
+          return;
+        }
+        last_reset_ = {c.request_id(), c.seed()};
         spdlog::debug("sim control: reset with seed {}", c.seed());
         reset_seed_ = c.seed();  // this episode ends; the next one starts from this seed
         end = true;
@@ -442,6 +465,8 @@ class SimBridge {
   std::unique_ptr<contract::Reader<msg::PoseEstimate>> pose_in_;
   std::unique_ptr<contract::Reader<msg::AgentStatus>> status_in_;
   static constexpr std::uint32_t kWarmUpEpisode = msg::WARM_UP_EPISODE;
+  // Lockstep: the first episode's first tick (the warm-up ticks are below it).
+  static constexpr std::uint64_t kFirstEpisodeTick = 100000;
   double pose_error_m_ = 0, heading_error_rad_ = 0;
   std::uint64_t pose_samples_ = 0;
   contract::DataWaiter waiter_;
@@ -454,10 +479,12 @@ class SimBridge {
   std::vector<Clock::time_point> last_cmd_time_;
   std::vector<bool> answered_;
   std::uint64_t tick_ = 0;
+  std::uint64_t episode_seed_ = 0, episode_first_tick_ = 0;  // camera noise
   std::uint32_t score_for_ = 0, score_against_ = 0;
   bool stop_ = false;
   bool controlled_ = false;
   std::optional<std::uint64_t> reset_seed_;
+  std::optional<std::pair<std::uint32_t, std::uint64_t>> last_reset_;  // request id, seed
   double wall_s_ = 0, sim_s_ = 0;
 };
 
