@@ -247,6 +247,7 @@ int run(const std::string& robot, Team team, const std::string& config_path,
   const std::uint64_t drop_pose_every = drop_env ? std::strtoull(drop_env, nullptr, 10) : 0;
   // Bounded waits that ran out, by kind: named in the last line.
   int expired_roster = 0, expired_mates = 0, expired_trainer = 0;
+  int poses_left_out = 0;
   bool lockstep = false;
   constexpr double kMaxTeammateClockLead_s = 1.0;
   // The referee's game state names the players; without one (a real robot with no game
@@ -389,7 +390,7 @@ int run(const std::string& robot, Team team, const std::string& config_path,
                    : std::chrono::duration_cast<Clock::duration>(kMaxWaitForMatesRealTime))) {
           break;
         }
-        ++expired_mates;
+        if (s.episode() != msg::WARM_UP_EPISODE) ++expired_mates;  // the warm-up is thrown away
         if (exact) {
           spdlog::error(
               "agent {}: tick {}: no pose of tick {} from {} after {} s: going on without it; "
@@ -473,8 +474,7 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       if (drop_pose_every == 0 || s.tick() % drop_pose_every != 0) {
         pose_out.write(pose);
       } else {
-        spdlog::debug("agent {}: tick {}: pose left out (TACIT_TEST_DROP_POSE_EVERY)", robot,
-                      s.tick());
+        ++poses_left_out;
       }
       recent_poses.push_back(pose);
       if (recent_poses.size() > 2) recent_poses.pop_front();
@@ -548,6 +548,10 @@ int run(const std::string& robot, Team team, const std::string& config_path,
   }
   const auto rejected =
       sensing->rejected() + team_poses->rejected() + game->rejected() + teleop->rejected();
+  if (drop_pose_every > 0) {
+    spdlog::info("agent {}: {} poses left out (TACIT_TEST_DROP_POSE_EVERY={})", robot,
+                 poses_left_out, drop_pose_every);
+  }
   const int expired = expired_roster + expired_mates + expired_trainer;
   spdlog::log(expired > 0 && lockstep ? spdlog::level::warn : spdlog::level::info,
               "agent {}: {} after tick {}; {} invalid samples rejected; waits run out: {} "

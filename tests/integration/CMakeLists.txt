@@ -1,6 +1,9 @@
 # Integration tests start real processes talking DDS on this machine (localhost profile).
 tacit_add_test(test_launch SOURCES test_launch.cpp LIBS tacit_dds TIMEOUT 300 LABELS integration)
 add_dependencies(test_launch tacit-sim tacit-agent)
+# Lockstep runs under lost samples (tests/integration/test_determinism.cpp).
+tacit_add_test(test_determinism SOURCES test_determinism.cpp TIMEOUT 300 LABELS integration)
+add_dependencies(test_determinism tacit-sim tacit-agent)
 tacit_add_test(test_training SOURCES test_training.cpp LIBS tacit_training_log TIMEOUT 300
                LABELS integration)
 add_dependencies(test_training tacit-sim tacit-agent tacit-teleop)
