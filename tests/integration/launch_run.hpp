@@ -11,11 +11,12 @@
 #include <string>
 #include <vector>
 
+#include "domain.hpp"
 #include "process.hpp"
 
 namespace tacit::testing {
 
-inline int unique_domain() { return 20 + static_cast<int>(getpid() % 200); }
+inline int unique_domain() { return claim_domain(); }
 
 struct LaunchRun {
   int domain = unique_domain();

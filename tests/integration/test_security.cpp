@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "domain.hpp"
 #include "process.hpp"
 #include "tacit/contract/dds.hpp"
 
@@ -19,7 +20,7 @@ using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
 struct SecureRun {
-  int domain = 20 + static_cast<int>((getpid() + 57) % 200);
+  int domain = claim_domain(57);
   std::string dir;
   std::string security;  // the team's security directory
   SecureRun() {

@@ -8,6 +8,7 @@
 
 #include <cstring>
 
+#include "domain.hpp"
 #include "process.hpp"
 #include "tacit/training/training_log.hpp"
 
@@ -17,7 +18,7 @@ namespace {
 using namespace std::chrono_literals;
 
 struct TrainingRun {
-  int domain = 20 + static_cast<int>((getpid() + 101) % 200);
+  int domain = claim_domain(101);
   std::string dir;
   TrainingRun() {
     dir = (std::filesystem::temp_directory_path() /

@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "../../integration/domain.hpp"
 #include "../../integration/process.hpp"
 
 namespace tacit::testing {
@@ -18,7 +19,7 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
 struct ViewerRun {
-  int domain = 20 + static_cast<int>(getpid() % 200);
+  int domain = claim_domain();
   fs::path dir;
   ViewerRun() {
     dir = fs::temp_directory_path() /
