@@ -65,6 +65,18 @@ print(json.dumps({"name": "eval.realtime_factor", "value": r["realtime_factor"],
                   % (r["episodes"], r["sim_seconds"], r["wall_seconds"])}))
 PY
 
+# The same evaluation on the sim's ready-made detections (the fast option, no camera).
+echo "== eval: test2_detections, 30 episodes"
+"$ROOT/deploy/tacit" eval "$ROOT/deploy/scenarios/test2_detections.yaml" --episodes 30 --seed 1 \
+  --out "$RAW/eval_test2_detections" | tail -1
+python3 - "$RAW/eval_test2_detections/report.json" >>"$FIGURES.tmp" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+print(json.dumps({"name": "eval.detections.realtime_factor", "value": r["realtime_factor"],
+                  "unit": "x", "source": "deploy/tacit eval test2_detections, %d episodes, %.0f s "
+                  "simulated in %.1f s" % (r["episodes"], r["sim_seconds"], r["wall_seconds"])}))
+PY
+
 # The shipped case-bases (deploy/tacit train): counts at each stage, from their headers.
 python3 - "$ROOT/deploy/casebases" >>"$FIGURES.tmp" <<'PY'
 import json, os, re, sys
