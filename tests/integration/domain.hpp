@@ -18,7 +18,8 @@
 
 namespace tacit::testing {
 
-// Domains 20-219 (the launcher's batch jobs take 120-219 from their pid, without a lock).
+// Domains 20-219 (deploy/tacit eval and train take one of 120-219 through these same lock
+// files, after checking that no participant holds its ports).
 // `spread` offsets the first one tried, so tests of one kind start apart.
 inline int claim_domain(int spread = 0) {
   constexpr int kFirst = 20, kCount = 200;
