@@ -275,6 +275,11 @@ int run(const std::string& robot, Team team, const std::string& config_path,
   const auto pose_lease = std::chrono::duration_cast<Clock::duration>(
       std::chrono::seconds(lease_qos.seconds) + std::chrono::nanoseconds(lease_qos.nanosec));
   std::map<std::string, Clock::time_point> mate_heard_at;
+  // The newest tick each teammate was heard of. A status (not a waited-on topic, so taken at
+  // this robot's next wake-up, up to a tick after it came) is a sign of life only for a tick
+  // newer than that: the status a teammate sends just after its pose must not move its
+  // last-heard time a tick later (a killed teammate was then noticed at 350 ms, not 250).
+  std::map<std::string, std::uint64_t> mate_heard_tick;
   Clock::time_point stepped_at{};
   msg::AgentStatus last_status;
   // More sensing than this waiting means the agent is behind: the oldest goes.
@@ -311,12 +316,17 @@ int run(const std::string& robot, Team team, const std::string& config_path,
     team_poses->take([&](const msg::PoseEstimate& p) {
       if (p.robot_id() != robot && p.team() == static_cast<std::uint8_t>(team)) {
         mate_heard_at[p.robot_id()] = Clock::now();
+        mate_heard_tick[p.robot_id()] = p.tick();  // ticks start again with an episode
         mates.add(p);
       }
     });
     statuses->take([&](const msg::AgentStatus& st) {
       if (const auto it = mate_heard_at.find(st.robot_id()); it != mate_heard_at.end()) {
-        it->second = Clock::now();
+        auto& heard = mate_heard_tick[st.robot_id()];
+        if (st.tick() > heard) {  // news: its pose of that tick was lost or is late
+          heard = st.tick();
+          it->second = Clock::now();
+        }
       }
     });
     for (auto it = mate_heard_at.begin(); it != mate_heard_at.end();) {
@@ -328,6 +338,7 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       spdlog::info("agent {}: teammate {} lost (silent for {} ms)", robot, it->first,
                    std::chrono::duration_cast<std::chrono::milliseconds>(now - it->second).count());
       mates.forget(it->first);
+      mate_heard_tick.erase(it->first);
       core.world().forget_teammate(it->first);
       it = mate_heard_at.erase(it);
       last_status.teammates_known(static_cast<std::uint16_t>(core.world().teammates().size()));
