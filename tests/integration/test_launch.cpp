@@ -146,51 +146,46 @@ TEST(Launch, BadScenarioIsOneClearLineAndExitTwo) {
   EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
 }
 
+// Runs one behaviour-alone scenario through the launcher and returns its report's episode
+// and goal counts (a goal: the scenario's objective reached).
+struct Counts {
+  int episodes = 0, goals = 0;
+};
+Counts run_behaviour_alone(const std::string& scenario) {
+  LaunchRun run;
+  const std::string report = run.dir + "/report.json";
+  auto launch = run.launch(scenario, {"--report", report});
+  const auto code = launch->wait_for(240s);
+  EXPECT_TRUE(code) << run.log();
+  if (!code) return {};
+  EXPECT_EQ(*code, 0) << run.log();
+  const std::string json = read_file(report);
+  return {std::stoi(json.substr(json.find("\"episodes\": ") + 12)),
+          std::stoi(json.substr(json.find("\"goals\": ") + 9))};
+}
+
 // Issue 3: the shipped get object case-base, driving a robot alone from 50 seeded starts
 // anywhere on the field facing anywhere, reaches the ball in at least 95 % of them.
 TEST(LearntBehaviors, GetObjectReachesTheBallFromSeededStarts) {
-  LaunchRun run;
-  const std::string report = run.dir + "/report.json";
-  auto launch = run.launch("eval_get_object.yaml", {"--report", report});
-  const auto code = launch->wait_for(240s);
-  ASSERT_TRUE(code) << run.log();
-  ASSERT_EQ(*code, 0) << run.log();
-  const std::string json = read_file(report);
-  const auto episodes = std::stoi(json.substr(json.find("\"episodes\": ") + 12));
-  const auto goals = std::stoi(json.substr(json.find("\"goals\": ") + 9));
-  EXPECT_EQ(episodes, 50);
-  EXPECT_GE(goals, 48) << "reached the ball in " << goals << " of " << episodes << " starts";
+  const Counts c = run_behaviour_alone("eval_get_object.yaml");
+  EXPECT_EQ(c.episodes, 50);
+  EXPECT_GE(c.goals, 48) << "reached the ball in " << c.goals << " of " << c.episodes << " starts";
 }
 
 // Issue 3: the shipped go sideline case-base, alone from 50 seeded starts, reaches the side
 // line corridor near the enemy goal (|y| in [0.40, 0.75] m, x >= 0.6 m).
 TEST(LearntBehaviors, GoSidelineReachesTheCorridorTowardsTheGoal) {
-  LaunchRun run;
-  const std::string report = run.dir + "/report.json";
-  auto launch = run.launch("eval_go_sideline.yaml", {"--report", report});
-  const auto code = launch->wait_for(240s);
-  ASSERT_TRUE(code) << run.log();
-  ASSERT_EQ(*code, 0) << run.log();
-  const std::string json = read_file(report);
-  const auto goals = std::stoi(json.substr(json.find("\"goals\": ") + 9));
-  EXPECT_GE(goals, 45) << "reached the corridor in " << goals << " of 50 starts";
+  const Counts c = run_behaviour_alone("eval_go_sideline.yaml");
+  EXPECT_GE(c.goals, 45) << "reached the corridor in " << c.goals << " of 50 starts";
 }
 
 // Issue 3: the shipped avoid object case-base, alone from 50 seeded starts (the scenario's
 // seed, not eval's), passes the stopped robot in its way by 0.35 m without touching it (a
 // contact fails the episode) in at least 95 % of them.
 TEST(LearntBehaviors, AvoidObjectPassesTheRobotInItsWayWithoutContact) {
-  LaunchRun run;
-  const std::string report = run.dir + "/report.json";
-  auto launch = run.launch("eval_avoid_object.yaml", {"--report", report});
-  const auto code = launch->wait_for(240s);
-  ASSERT_TRUE(code) << run.log();
-  ASSERT_EQ(*code, 0) << run.log();
-  const std::string json = read_file(report);
-  const auto episodes = std::stoi(json.substr(json.find("\"episodes\": ") + 12));
-  const auto goals = std::stoi(json.substr(json.find("\"goals\": ") + 9));
-  EXPECT_EQ(episodes, 50);
-  EXPECT_GE(goals, 48) << "passed without contact in " << goals << " of " << episodes;
+  const Counts c = run_behaviour_alone("eval_avoid_object.yaml");
+  EXPECT_EQ(c.episodes, 50);
+  EXPECT_GE(c.goals, 48) << "passed without contact in " << c.goals << " of " << c.episodes;
 }
 
 // deploy/tacit eval: episodes reset over sim/control, reports agree, the last line is the
