@@ -150,11 +150,19 @@ struct Observer {
   std::unique_ptr<contract::Reader<msg::AgentStatus>> statuses;
   std::unique_ptr<contract::Reader<msg::SimTruth>> truth;
   std::map<std::string, std::unique_ptr<contract::Reader<msg::MotionCommand>>> commands;
-};
 
-bool moving(const msg::MotionCommand& c) {
-  return std::abs(c.forward()) > 1e-3 || std::abs(c.strafe()) > 1e-3 || std::abs(c.turn()) > 1e-3;
-}
+  // Takes every robot's commands, noting in `last_motion` when each last commanded motion.
+  void take_motion(std::map<std::string, Clock::time_point>& last_motion) {
+    for (auto& [id, r] : commands) {
+      r->take([&, id = id](const msg::MotionCommand& c) {
+        if (moving(c)) last_motion[id] = Clock::now();
+      });
+    }
+  }
+  static bool moving(const msg::MotionCommand& c) {
+    return std::abs(c.forward()) > 1e-3 || std::abs(c.strafe()) > 1e-3 || std::abs(c.turn()) > 1e-3;
+  }
+};
 
 // Polls `step` every 2 ms until it returns true or `timeout` passes; returns whether it did.
 template <typename F>
@@ -412,11 +420,7 @@ TEST(Faults, AgentKilledIsNoticedAndRejoinsWhenRestarted) {
   std::map<std::string, Clock::time_point> last_motion;
   auto pump = [&] {
     obs.statuses->take([&](const msg::AgentStatus& s) { last[s.robot_id()] = s; });
-    for (auto& [id, r] : obs.commands) {
-      r->take([&, id = id](const msg::MotionCommand& c) {
-        if (moving(c)) last_motion[id] = Clock::now();
-      });
-    }
+    obs.take_motion(last_motion);
   };
   auto knows = [&](const std::string& id, int n) {
     return last.count(id) && last[id].teammates_known() == n;
@@ -483,11 +487,7 @@ TEST(Faults, SimBridgeKilledStopsEveryAgentAndPlayResumesWhenItReturns) {
   std::uint64_t truth_ticks = 0;
   auto pump = [&] {
     obs.truth->take([&](const msg::SimTruth&) { ++truth_ticks; });
-    for (auto& [id, r] : obs.commands) {
-      r->take([&, id = id](const msg::MotionCommand& c) {
-        if (moving(c)) last_motion[id] = Clock::now();
-      });
-    }
+    obs.take_motion(last_motion);
   };
   ASSERT_TRUE(poll_until(30s, [&] {
     pump();
