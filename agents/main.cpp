@@ -413,11 +413,16 @@ int run(const std::string& robot, Team team, const std::string& config_path,
         }
       }
       waiting_for_mates_since = Clock::time_point{};
-      // A scripted trainer in lockstep answers every tick: wait for its command.
+      // A scripted trainer in lockstep answers every tick: wait for its command. Not on an
+      // episode's first tick: the trainer sees a new episode only in the truth that follows
+      // that tick, so it cannot have answered it; the robot stands for that one tick.
       const bool scripted = trainer && trainer->training() && trainer->tick() > 0;
       const bool expected = config.expect_trainer && s.episode() != msg::WARM_UP_EPISODE;
+      const bool trainer_behind = !trainer || trainer->tick() < s.tick();
+      const bool trainer_cannot_know =
+          (scripted || expected) && trainer_behind && s.tick() <= first_tick;
       // (A person's commands carry tick 0: once one is heard, the robot takes the newest.)
-      if ((scripted || (expected && !trainer)) && (!trainer || trainer->tick() < s.tick())) {
+      if ((scripted || (expected && !trainer)) && trainer_behind && !trainer_cannot_know) {
         if (waiting_for_trainer_since == Clock::time_point{}) waiting_for_trainer_since = now;
         if (now - waiting_for_trainer_since < max_wait_for_trainer) break;
         ++expired_trainer;
@@ -456,7 +461,10 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       arbiter::Decision d = core.step(perceived);
       const bool training = trainer && trainer->training() &&
                             (trainer->tick() > 0 || Clock::now() - trainer_at < kTrainerStale);
-      if (training) {
+      if (trainer_cannot_know) {
+        d = arbiter::Decision{};
+        d.explain({"training", "trainer (new episode)", 1.0, -1, 0.0});
+      } else if (training) {
         d = arbiter::Decision{};
         d.forward = trainer->forward();
         d.strafe = trainer->strafe();

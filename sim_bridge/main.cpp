@@ -89,6 +89,11 @@ class SimBridge {
       r.episode = e;
       r.seed = reset_seed_ ? *reset_seed_ : sim::episode_seed(seed, e);
       reset_seed_.reset();
+      // Each episode starts on a tick number no earlier one used: not the tick a reset cut,
+      // nor the one of the last truth of an episode that ended, which a trainer may already
+      // have answered. So no answer (a command, a teammate's pose) for an earlier episode can
+      // pass for one of this episode's.
+      if (e > 0) ++tick_;
       world_.reset_episode(r.seed);
       episode_seed_ = r.seed;
       episode_first_tick_ = tick_;
@@ -120,12 +125,7 @@ class SimBridge {
 
   bool stopped_on_request() const { return stop_; }
   // Waits until every reader has the last game state, at most `timeout`; false if one has not.
-  bool flush_game_state(std::chrono::milliseconds timeout) {
-    return game_out_.raw()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
-               static_cast<int32_t>(timeout.count() / 1000),
-               static_cast<uint32_t>((timeout.count() % 1000) * 1000000))) ==
-           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
-  }
+  bool flush_game_state(std::chrono::milliseconds timeout) { return game_out_.flush(timeout); }
   // Controlled mode: every episode starts on a reset request from sim/control (an
   // evaluation chooses the seeds); the sim waits for it between episodes.
   void set_controlled(bool controlled) { controlled_ = controlled; }

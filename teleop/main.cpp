@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -81,6 +82,10 @@ class Recorder {
     if (s.sequence_number() < expected_) ++restarts_;  // the agent restarted its count
     expected_ = s.sequence_number() + 1;
     log_.append(to_record(s));
+  }
+  // A sample heard but not training (see `record` below): not a gap, not written.
+  void skip(const msg::TrainingSample& s) {
+    expected_ = std::max(expected_, s.sequence_number() + 1);
   }
   std::uint64_t written() const { return log_.written(); }
   std::uint64_t gaps() const { return gaps_; }
@@ -251,10 +256,17 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
   std::uint32_t seq = 0;
   double trained_s = 0, last_stamp = -1;
   bool reset_asked = false, shutdown_sent = false, finished = false;
-  std::uint64_t last_tick = UINT64_MAX;  // the tick of the last command (once stopping)
-  // Samples of ticks after the last command are not training (the robot had no command).
+  // The tick each control request came on, by episode. The sim has the request before it
+  // can run that tick, so it never runs it: whether the robot's sample of it exists depends
+  // on timing alone, and it is not recorded (nor any later one of that episode).
+  std::map<std::uint32_t, std::uint64_t> cut_at;
   const auto record = [&](const msg::TrainingSample& s) {
-    if (s.tick() <= last_tick) recorder.on_sample(s);
+    const auto cut = cut_at.find(s.episode());
+    if (cut == cut_at.end() || s.tick() < cut->second) {
+      recorder.on_sample(s);
+    } else {
+      recorder.skip(s);
+    }
   };
   Clock::time_point shutdown_at{};
   std::uint32_t request = 0;
@@ -278,15 +290,25 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
       if (last_stamp >= 0) trained_s += t.stamp() - last_stamp;
       last_stamp = t.stamp();
       const teleop::DemoCommand c = demo.command(snap);
-      // Control requests go out before this tick's command: the robot answers the tick only
-      // with the command, so the sim has the request before it can run the tick, and a seeded
-      // training run ends its runs (and itself) on the same ticks every time.
+      // Control requests go out before this tick's command, and the command only once the
+      // sim has acknowledged them: the robot answers the tick only with the command, so the
+      // sim has the request before it can run the tick (the two paths, direct and through
+      // the agent, do not keep order by themselves), and a seeded training run ends its runs
+      // (and itself) on the same ticks every time.
+      const auto delivered = [&] {
+        if (!control_out.flush(std::chrono::milliseconds(2000))) {
+          spdlog::warn("demonstrator: the sim has not acknowledged control request {} after 2 s",
+                       request);
+        }
+      };
       if (demo.run_finished() && !reset_asked) {
         msg::SimControl reset;
         reset.request_id(++request);
         reset.command(msg::SIM_RESET);
         reset.seed(reset_rng());
         control_out.write(reset);
+        delivered();
+        cut_at.emplace(t.episode(), t.tick());
         reset_asked = true;
       }
       if (trained_s >= o.duration_s) {
@@ -294,9 +316,10 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
         stop.request_id(++request);
         stop.command(msg::SIM_SHUTDOWN);
         control_out.write(stop);
+        delivered();
         shutdown_sent = true;
         shutdown_at = Clock::now();
-        last_tick = t.tick();
+        cut_at.emplace(t.episode(), t.tick());
         spdlog::info("demonstrator: {:.0f} s trained, stopping the sim", trained_s);
       }
       teleop_out.write(teleop_command(o.robot, o.behavior, ++seq, t.tick(), t.stamp(), true,

@@ -69,8 +69,17 @@ TEST(Training, RecorderKilledMidRunLeavesAReadableLog) {
   EXPECT_LE(read.torn_lines, 1);
   EXPECT_TRUE(read.bad_lines.empty()) << read.bad_lines.front();
   ASSERT_GT(read.records.size(), 200u);
-  for (std::size_t i = 0; i < read.records.size(); ++i) {
-    ASSERT_EQ(read.records[i].seq, i + 1) << "a record was lost before the kill";
+  // Every sample of the robot is a record, in order. Only where a run ends may one be missing:
+  // the robot's answer to the tick the trainer asked for a reset on, which the sim never ran,
+  // is not training and is not recorded (it exists or not depending on timing).
+  ASSERT_EQ(read.records.front().seq, 1u);
+  for (std::size_t i = 1; i < read.records.size(); ++i) {
+    const auto& a = read.records[i - 1];
+    const auto& b = read.records[i];
+    const std::uint64_t most = a.seq + (b.episode != a.episode ? 2 : 1);
+    ASSERT_TRUE(b.seq == a.seq + 1 || b.seq == most)
+        << "a record was lost before the kill: #" << a.seq << " (episode " << a.episode
+        << ") then #" << b.seq << " (episode " << b.episode << ")";
   }
 }
 

@@ -73,6 +73,14 @@ class Writer {
   bool write(const Msg& sample) { return writer_ && writer_->write(const_cast<Msg*>(&sample)); }
   dds::DataWriter* raw() const { return writer_; }
   explicit operator bool() const { return writer_ != nullptr; }
+  // Waits until every matched reader has acknowledged every sample written (reliable
+  // writers), at most `timeout`; false if one has not.
+  bool flush(std::chrono::milliseconds timeout) const {
+    const auto ms = timeout.count();
+    return writer_ && writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+                          static_cast<int32_t>(ms / 1000),
+                          static_cast<uint32_t>((ms % 1000) * 1000000))) == ReturnCode::RETCODE_OK;
+  }
   // Readers this writer has discovered and matched.
   int matched() const {
     dds::PublicationMatchedStatus st;
