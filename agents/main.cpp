@@ -193,7 +193,8 @@ msg::ParticleCloud particle_sample(const localization::ParticleFilter& filter,
 
 int run(const std::string& robot, Team team, const std::string& config_path,
         const std::string& colour_table) {
-  const FieldModel field = FieldModel::standard();
+  // The camera's perception tells a goal's posts apart: the filter knows where they stand.
+  const FieldModel field = perception::with_goal_posts(FieldModel::standard());
   const agent::AgentConfig config = agent::AgentConfig::load(config_path);
   perception::Detector detector(field, CameraModel::ers7(),
                                 perception::ColourTable::load_file(colour_table));

@@ -22,7 +22,7 @@ void BM_camera_render_detect(benchmark::State& state) {
   const FieldModel field = FieldModel::standard();
   const CameraModel cam = CameraModel::ers7();
   camera::CameraRenderer renderer(field, cam);
-  Detector detector(field, cam, ColourTable::load_file(ColourTable::shipped()));
+  Detector detector(with_goal_posts(field), cam, ColourTable::load_file(ColourTable::shipped()));
   localization::sim::SimRobot robot(field, localization::sim::SimRobotConfig{});
   struct Frame {
     Pose2 pose;
@@ -89,7 +89,7 @@ void BM_pf_camera_accuracy(benchmark::State& state) {
       localization::sim::SimRobot robot(field, rc);
       localization::ParticleFilterParams params;
       params.seed = 1 + static_cast<std::uint64_t>(seed);
-      localization::ParticleFilter pf(field, params);
+      localization::ParticleFilter pf(with_goal_posts(field), params);
       pf.reset_uniform();
       CameraEye eye(field);
       std::uint64_t frame = 0;

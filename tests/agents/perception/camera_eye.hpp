@@ -13,9 +13,13 @@ namespace tacit::perception {
 
 class CameraEye {
  public:
+  // `field` as the sim draws it; the detector (and the filter that takes its sightings, see
+  // seen_field()) also knows the goals' posts.
   explicit CameraEye(const FieldModel& field, camera::CameraNoise noise = {})
-      : renderer_(field, CameraModel::ers7(), noise),
-        detector_(field, CameraModel::ers7(), ColourTable::load_file(ColourTable::shipped())) {}
+      : seen_field_(with_goal_posts(field)),
+        renderer_(field, CameraModel::ers7(), noise),
+        detector_(seen_field_, CameraModel::ers7(),
+                  ColourTable::load_file(ColourTable::shipped())) {}
 
   // What the robot's camera sees now; `yaw_rate_radps` smears the image.
   const Detections& look(const Pose2& pose, double pan, double yaw_rate_radps,
@@ -30,8 +34,10 @@ class CameraEye {
     return detections_;
   }
   const cv::Mat& image() const { return image_; }
+  const FieldModel& seen_field() const { return seen_field_; }
 
  private:
+  FieldModel seen_field_;
   camera::CameraRenderer renderer_;
   Detector detector_;
   cv::Mat image_;

@@ -23,7 +23,7 @@ struct CameraRun {
   explicit CameraRun(std::uint64_t seed)
       : field(FieldModel::standard()),
         robot(field, config(seed)),
-        pf(field, params(seed)),
+        pf(with_goal_posts(field), params(seed)),
         eye(field) {
     pf.reset_uniform();
   }

@@ -61,16 +61,22 @@ struct Stats {
   // [kind][range bin]
   static constexpr int kBins = 4;
   Counts ball[4][kBins], robot[4][kBins], beacon[4][kBins], goal[4][kBins];
+  // A goal the model sees, and the camera reports it or one of its posts (with_goal_posts;
+  // the errors are the post's, against the post); and the posts by themselves (expected: in
+  // range and view, as the model would take them).
+  Counts goal_or_post[4][kBins], post[4][kBins];
   static int bin(double r) { return r < 0.5 ? 0 : r < 1.0 ? 1 : r < 2.0 ? 2 : 3; }
 };
 
 struct Rig {
   Rig()
       : field(FieldModel::standard()),
+        seen_field(with_goal_posts(field)),
         cam(CameraModel::ers7()),
         renderer(field, cam, camera::CameraNoise{}),
-        detector(field, cam, ColourTable::load_file(ColourTable::shipped())) {}
+        detector(seen_field, cam, ColourTable::load_file(ColourTable::shipped())) {}
   FieldModel field;
+  FieldModel seen_field;  // the field and the goals' posts: what the detector reports
   CameraModel cam;
   camera::CameraRenderer renderer;
   Detector detector;
@@ -262,6 +268,35 @@ void compare(Rig& rig, const Scene& s, SceneKind kind, std::uint64_t frame, Stat
             .false_pos;
     }
   }
+  // Goal posts.
+  for (const Landmark& lm : rig.seen_field.landmarks) {
+    if (lm.name.rfind("post_", 0) != 0) continue;
+    const localization::LandmarkObservation* seen = nullptr;
+    for (const auto& l : d.landmarks)
+      if (l.landmark_id == lm.id) seen = &l;
+    if (model_sees(s, lm.position, -1, p)) {
+      Counts& c = st.post[k][Stats::bin(p.range)];
+      ++c.expected;
+      if (seen) c.add_found(seen->range_m / p.range - 1, wrap_angle(seen->bearing_rad - p.bearing));
+    } else if (seen) {
+      ++st.post[k][Stats::bin(polar_from(s.viewer, lm.position).range)].false_pos;
+    }
+  }
+  for (const Landmark& goal : rig.field.landmarks) {
+    if (goal.name.rfind("goal_", 0) != 0 || !model_sees(s, goal.position, -1, p)) continue;
+    Counts& c = st.goal_or_post[k][Stats::bin(p.range)];
+    ++c.expected;
+    bool found = false;
+    for (const auto& l : d.landmarks) {
+      const Landmark& lm = rig.seen_field.landmarks[static_cast<std::size_t>(l.landmark_id)];
+      if (found || lm.top_colour != goal.top_colour) continue;
+      if (lm.id == goal.id || lm.name.rfind("post_", 0) == 0) {
+        const Polar t = polar_from(s.viewer, lm.position);
+        c.add_found(l.range_m / t.range - 1, wrap_angle(l.bearing_rad - t.bearing));
+        found = true;
+      }
+    }
+  }
 }
 
 void print(const char* what, const Counts (&c)[4][Stats::kBins]) {
@@ -311,6 +346,8 @@ class CameraVsDetections : public ::testing::Test {
     print("robot", stats_.robot);
     print("beacon", stats_.beacon);
     print("goal", stats_.goal);
+    print("goal|post", stats_.goal_or_post);
+    print("post", stats_.post);
   }
   static Stats stats_;
 };

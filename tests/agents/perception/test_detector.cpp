@@ -1,6 +1,7 @@
 // The detector on images rendered by the sim's camera from known poses: every landmark fully
 // in view is found with its bearing within 2 degrees and its range within 10 %, nothing is
-// reported that is not there, and the ball and the robots are found with their team.
+// reported that is not there, and the ball and the robots are found with their team. A goal
+// post is a landmark of its own (with_goal_posts): found when its goal is not.
 
 #include <gtest/gtest.h>
 
@@ -18,11 +19,13 @@ constexpr double kDeg = kPi / 180.0;
 constexpr double kBearingTolerance_rad = 2.0 * kDeg;
 constexpr double kRangeTolerance = 0.10;
 
+bool is_post(const Landmark& lm) { return lm.name.rfind("post_", 0) == 0; }
+
 struct Rig {
   explicit Rig(camera::CameraNoise noise = {})
-      : field(FieldModel::standard()),
+      : field(with_goal_posts(FieldModel::standard())),
         cam(CameraModel::ers7()),
-        renderer(field, cam, noise),
+        renderer(FieldModel::standard(), cam, noise),
         detector(field, cam, ColourTable::load_file(ColourTable::shipped())) {}
 
   Detections look(const Pose2& pose, double pan, std::optional<Vec2> ball = std::nullopt,
@@ -49,9 +52,17 @@ struct Rig {
     return uv && uv->x >= margin_px && uv->x <= cam.width_px - margin_px && uv->y >= margin_px &&
            uv->y <= cam.height_px - margin_px;
   }
-  // Wholly in view: a beacon's coloured part, or both of a goal's posts down to the carpet.
+  // Wholly in view: a beacon's coloured part, both of a goal's posts down to the carpet, or
+  // a post down to the carpet with the wall beside it (within max_post_range_m).
   bool fully_in_view(const Pose2& pose, double pan, const Landmark& lm) const {
     const Pose2 head{pose.x, pose.y, pose.theta + pan};
+    if (is_post(lm)) {
+      if (polar_from(pose, lm.position).range > DetectorParams{}.max_post_range_m) return false;
+      // Its sides and 6 px beyond them (the wall on one, the goal on the other) in view.
+      const double margin_px = 6 + cam.fx() * lm.radius_m / polar_from(pose, lm.position).range;
+      return in_image(pose, pan, lm.position, 0.0, margin_px) &&
+             in_image(pose, pan, lm.position, lm.height_m, margin_px);
+    }
     if (lm.name.rfind("goal_", 0) == 0) {
       for (double sy : {-1.0, 1.0}) {
         const Vec2 post{lm.position.x, sy * 0.5 * field.goal_width_m};
@@ -85,6 +96,7 @@ struct Rig {
 
 struct SweepResult {
   int in_view = 0, found = 0, reported = 0;
+  int posts_in_view = 0, posts_found = 0, posts_found_or_goal = 0;  // (also counted above)
 };
 
 // Poses all over the field, every heading, three pan angles.
@@ -114,6 +126,17 @@ SweepResult sweep(Rig& rig, double yaw_rate) {
             bool found = false;
             for (const auto& o : d.landmarks) found = found || o.landmark_id == lm.id;
             out.found += found;
+            if (is_post(lm)) {
+              ++out.posts_in_view;
+              bool goal = false;
+              for (const auto& o : d.landmarks) {
+                const Landmark& l = rig.field.landmarks[static_cast<std::size_t>(o.landmark_id)];
+                goal = goal || (l.name.rfind("goal_", 0) == 0 && l.top_colour == lm.top_colour);
+              }
+              out.posts_found += found;
+              out.posts_found_or_goal += found || goal;
+              out.found += goal && !found;
+            }
           }
         }
       }
@@ -125,8 +148,10 @@ SweepResult sweep(Rig& rig, double yaw_rate) {
 TEST(Detector, FindsLandmarksFromKnownPosesWithinTolerances) {
   Rig rig;
   const SweepResult r = sweep(rig, 0.0);
-  std::printf("landmarks fully in view %d, found %d, reported %d\n", r.in_view, r.found,
-              r.reported);
+  std::printf(
+      "landmarks fully in view %d, found %d, reported %d; posts in view %d, found %d, found or "
+      "their goal %d\n",
+      r.in_view, r.found, r.reported, r.posts_in_view, r.posts_found, r.posts_found_or_goal);
   ASSERT_GT(r.in_view, 300);  // the sweep does look at things
   EXPECT_GE(r.found, 0.97 * r.in_view);
 }
@@ -134,8 +159,10 @@ TEST(Detector, FindsLandmarksFromKnownPosesWithinTolerances) {
 TEST(Detector, FindsLandmarksWithMotionBlur) {
   Rig rig;  // default exposure; the head sweeping at 2 rad/s smears the image
   const SweepResult r = sweep(rig, 2.0);
-  std::printf("landmarks fully in view %d, found %d, reported %d\n", r.in_view, r.found,
-              r.reported);
+  std::printf(
+      "landmarks fully in view %d, found %d, reported %d; posts in view %d, found %d, found or "
+      "their goal %d\n",
+      r.in_view, r.found, r.reported, r.posts_in_view, r.posts_found, r.posts_found_or_goal);
   EXPECT_GE(r.found, 0.95 * r.in_view);
 }
 

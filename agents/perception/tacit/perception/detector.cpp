@@ -9,12 +9,34 @@ namespace tacit::perception {
 namespace {
 
 bool is_goal(const Landmark& lm) { return lm.name.rfind("goal_", 0) == 0; }
+bool is_post(const Landmark& lm) { return lm.name.rfind("post_", 0) == 0; }
 
 int overlap(const cv::Rect& a, const cv::Rect& b) {
   return std::min(a.x + a.width, b.x + b.width) - std::max(a.x, b.x);
 }
 
 }  // namespace
+
+FieldModel with_goal_posts(FieldModel field) {
+  const std::size_t n = field.landmarks.size();
+  int id = 0;
+  for (const Landmark& lm : field.landmarks) id = std::max(id, lm.id + 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Landmark goal = field.landmarks[i];
+    if (!is_goal(goal)) continue;
+    for (double side : {1.0, -1.0}) {
+      Landmark post;
+      post.id = id++;
+      post.name = "post_" + goal.top_colour + (side > 0 ? "_+y" : "_-y");
+      post.position = {goal.position.x, goal.position.y + side * 0.5 * field.goal_width_m};
+      post.top_colour = post.bottom_colour = goal.top_colour;
+      post.radius_m = Appearance::post_half_width_m;
+      post.height_m = field.wall_height_m;
+      field.landmarks.push_back(post);
+    }
+  }
+  return field;
+}
 
 Detector::Detector(const FieldModel& field, const CameraModel& camera, const ColourTable& table,
                    const DetectorParams& params)
@@ -30,6 +52,19 @@ Detector::Detector(const FieldModel& field, const CameraModel& camera, const Col
   }
   for (int c : {robot_, orange_, pink_, yellow_, blue_})
     wanted_[static_cast<std::size_t>(c + 1)] = true;
+  white_ = table_.index_of("white");  // without it, no lone posts (their outer side is a wall)
+  posts_.resize(field_.landmarks.size());
+  for (std::size_t g = 0; g < field_.landmarks.size(); ++g) {
+    const Landmark& goal = field_.landmarks[g];
+    if (!is_goal(goal)) continue;
+    for (const Landmark& p : field_.landmarks) {
+      if (!is_post(p) || p.top_colour != goal.top_colour ||
+          std::abs(p.position.x - goal.position.x) > 1e-6) {
+        continue;
+      }
+      (p.position.y > goal.position.y ? posts_[g].plus_y : posts_[g].minus_y) = p.id;
+    }
+  }
   // What a robot's feet stand on in the image: the carpet and its lines (or, with a table
   // that lacks them, anything that is not a colour the detector looks for).
   const int green = table_.index_of("green"), white = table_.index_of("white");
@@ -320,25 +355,52 @@ void Detector::find_beacons(double pan, Detections& out) {
     }
     if (!lm) continue;
     const cv::Rect box = p.box | best->box;
-    // Cut by the image's side: the centre (the bearing) is unknown.
-    if (box.x == 0 || box.x + box.width == labels_.cols) continue;
+    const bool cut_l = box.x == 0, cut_r = box.x + box.width == labels_.cols;
+    const bool top_seen = box.y > 0, bottom_seen = box.y + box.height < labels_.rows;
+    // Cut by the image's side: its range from its height alone (both ends in view), its
+    // centre half its width in from the edge that is in view.
+    const bool cut = cut_l || cut_r;
+    if ((cut_l && cut_r) || (cut && !(top_seen && bottom_seen))) continue;
+    // Its top and bottom edges are its own, not where its slanted side (the camera looks
+    // down) meets the image's: a few pixels wide.
+    const Blob& upper = other_on_top ? *best : p;
+    const Blob& lower = other_on_top ? p : *best;
+    if (cut && (run_width(upper, upper.box.y) < 3 ||
+                run_width(lower, lower.box.y + lower.box.height - 1) < 3)) {
+      continue;
+    }
     const double u = box.x + 0.5 * box.width;
     double r = panel_range(u, box.y, box.y + box.height, base + lm->height_m, base);
-    if (box.y == 0 && box.y + box.height == labels_.rows) {
+    if (!top_seen && !bottom_seen) {
       r = camera_.fx() * 2.0 * lm->radius_m / box.width;  // only its width is left
     }
     if (!in_range(r)) continue;
-    // Its width must fit the range (else it is two things that happen to touch).
+    // Its width must fit the range (else it is two things that happen to touch); a cut one
+    // must show enough of itself that its edge is its own.
     const double expected_width = camera_.fx() * 2.0 * lm->radius_m / r;
-    if (box.width < 0.5 * expected_width - 1.5 || box.width > 1.6 * expected_width + 1.5) continue;
-    const double bearing = wrap_angle(camera_.azimuth(u, box.y + 0.5 * box.height) + pan);
+    if (box.width > 1.6 * expected_width + 1.5) continue;
+    if (cut ? box.width < std::max(3.0, 0.3 * expected_width)
+            : box.width < 0.5 * expected_width - 1.5) {
+      continue;
+    }
+    const double v_mid = box.y + 0.5 * box.height;
+    double bearing = 0;
+    if (cut) {
+      const double half = std::atan2(lm->radius_m, r);
+      bearing = cut_l ? camera_.azimuth(box.x + box.width, v_mid) + half
+                      : camera_.azimuth(box.x, v_mid) - half;
+    } else {
+      bearing = camera_.azimuth(u, v_mid);
+    }
+    bearing = wrap_angle(bearing + pan);
     out.landmarks.push_back({lm->id, r, bearing});
     out.sightings.push_back({Sighting::Kind::kLandmark, lm->id, Team::kBlue, box, bearing, r});
   }
 }
 
 void Detector::find_goals(double pan, Detections& out) {
-  for (const Landmark& lm : field_.landmarks) {
+  for (std::size_t g = 0; g < field_.landmarks.size(); ++g) {
+    const Landmark& lm = field_.landmarks[g];
     if (!is_goal(lm)) continue;
     const int cls = table_.index_of(lm.top_colour);
     Blob* goal = nullptr;
@@ -351,82 +413,234 @@ void Detector::find_goals(double pan, Detections& out) {
     if (!goal) continue;
     goal->used = true;
     const cv::Rect& box = goal->box;
-    if (box.x == 0 || box.x + box.width == labels_.cols) continue;  // a post is out of view
     int* bottom = bottom_.data();
     for (int u = box.x; u < box.x + box.width; ++u) bottom[u] = -1;
     for (const Run& r : runs_) {
       if (r.blob != goal->label) continue;
       for (int u = r.u0; u <= r.u1; ++u) bottom[u] = std::max(bottom[u], r.v);
     }
-    int u1 = box.x;
-    for (int u = box.x; u < box.x + box.width; ++u) {
-      if (bottom[u] > bottom[u1]) u1 = u;
+    // Both posts told apart: the goal's centre between them. Else the goal as a whole, else
+    // the one post.
+    PostSighting posts[2];
+    find_posts(g, box, bottom, posts);
+    if (posts[0].id >= 0 && posts[1].id >= 0) {
+      auto at = [](const PostSighting& p) {
+        return Vec2{p.range_m * std::cos(p.azimuth_rad), p.range_m * std::sin(p.azimuth_rad)};
+      };
+      const Vec2 centre = 0.5 * (at(posts[0]) + at(posts[1]));
+      const double r = centre.norm();
+      if (in_range(r)) {
+        const double bearing = wrap_angle(centre.angle() + pan);
+        out.landmarks.push_back({lm.id, r, bearing});
+        out.sightings.push_back({Sighting::Kind::kLandmark, lm.id, Team::kBlue, box, bearing, r});
+        continue;
+      }
     }
-    // A post's columns: around u, as low as it, no wider than a post at `range_m`.
-    auto plateau = [&](int u, double range_m, int& a, int& b) {
-      const int max_width =
-          1 + static_cast<int>(camera_.fx() * 2 * Appearance::post_half_width_m / range_m);
-      a = b = u;
-      for (bool grew = true; grew && b - a + 1 < max_width;) {
-        grew = false;
-        if (a > box.x && bottom[a - 1] >= bottom[u]) --a, grew = true;
-        if (b - a + 1 < max_width && b < box.x + box.width - 1 && bottom[b + 1] >= bottom[u]) {
-          ++b, grew = true;
+    if (find_whole_goal(lm, box, bottom, pan, out)) continue;
+    for (const PostSighting& p : posts) {
+      if (p.id < 0) continue;
+      const double bearing = wrap_angle(p.azimuth_rad + pan);
+      out.landmarks.push_back({p.id, p.range_m, bearing});
+      out.sightings.push_back(
+          {Sighting::Kind::kLandmark, p.id, Team::kBlue, p.box, bearing, p.range_m});
+    }
+  }
+}
+
+// Both posts: the lowest columns (the posts stand in front of the goal's back), the second
+// beyond a dip, as far from the first on the carpet as the goal is wide.
+bool Detector::find_whole_goal(const Landmark& lm, const cv::Rect& box, const int* bottom,
+                               double pan, Detections& out) {
+  if (box.x == 0 || box.x + box.width == labels_.cols) return false;  // a post may be cut off
+  int u1 = box.x;
+  for (int u = box.x; u < box.x + box.width; ++u) {
+    if (bottom[u] > bottom[u1]) u1 = u;
+  }
+  auto plateau = [&](int u, double range_m, int& a, int& b) {
+    post_plateau(box, bottom, u, range_m, a, b);
+  };
+  auto foot_range = [&](int u) {
+    const auto g = camera_.ground_point(u + 0.5, bottom[u] + 1);
+    return g ? g->norm() : 1.0;
+  };
+  int a1 = 0, b1 = 0;
+  plateau(u1, foot_range(u1), a1, b1);
+  if (bottom[u1] + 1 >= labels_.rows) return false;  // its foot is cut off
+  const auto first = camera_.ground_point(0.5 * (a1 + b1 + 1), bottom[u1] + 1);
+  if (!first) return false;
+  // The other post: on either side, the lowest column beyond a dip; of the two, the one
+  // that makes the goal as wide as it is. With no dip anywhere (far away, the back is
+  // close behind the posts in the image) the blob's farther end.
+  std::optional<Vec2> second;
+  double best_error = 0.3 * field_.goal_width_m;
+  auto consider = [&](int u2) {
+    if (bottom[u2] < 0 || bottom[u2] + 1 >= labels_.rows) return;
+    int a2 = 0, b2 = 0;
+    plateau(u2, foot_range(u2), a2, b2);
+    const auto p = camera_.ground_point(0.5 * (a2 + b2 + 1), bottom[u2] + 1);
+    if (!p) return;
+    const double error = std::abs((*p - *first).norm() - field_.goal_width_m);
+    if (error < best_error) {
+      best_error = error;
+      second = p;
+    }
+  };
+  bool any_dip = false;
+  for (int dir : {-1, 1}) {
+    const int end = dir < 0 ? box.x - 1 : box.x + box.width;
+    int highest = bottom[u1], u2 = -1;
+    for (int u = dir < 0 ? a1 - 1 : b1 + 1; u != end; u += dir) {
+      if (bottom[u] < 0) continue;
+      highest = std::min(highest, bottom[u]);
+      if (bottom[u] > highest + 1 && (u2 < 0 || bottom[u] > bottom[u2])) u2 = u;
+    }
+    if (u2 >= 0) {
+      any_dip = true;
+      consider(u2);
+    }
+  }
+  if (!any_dip) {
+    const int far_end = (a1 - box.x > box.x + box.width - 1 - b1) ? box.x : box.x + box.width - 1;
+    if (far_end < a1 - 2 || far_end > b1 + 2) consider(far_end);
+  }
+  if (!second) return false;
+  const Vec2 centre = 0.5 * (*first + *second);
+  const double r = centre.norm();
+  if (!in_range(r)) return false;
+  const double bearing = wrap_angle(centre.angle() + pan);
+  out.landmarks.push_back({lm.id, r, bearing});
+  out.sightings.push_back({Sighting::Kind::kLandmark, lm.id, Team::kBlue, box, bearing, r});
+  return true;
+}
+
+// A post's columns: around u, as low as it, no wider than a post at `range_m`.
+void Detector::post_plateau(const cv::Rect& box, const int* bottom, int u, double range_m, int& a,
+                            int& b) const {
+  const int max_width =
+      1 + static_cast<int>(camera_.fx() * 2 * Appearance::post_half_width_m / range_m);
+  a = b = u;
+  for (bool grew = true; grew && b - a + 1 < max_width;) {
+    grew = false;
+    if (a > box.x && bottom[a - 1] >= bottom[u]) --a, grew = true;
+    if (b - a + 1 < max_width && b < box.x + box.width - 1 && bottom[b + 1] >= bottom[u]) {
+      ++b, grew = true;
+    }
+  }
+}
+
+int Detector::run_width(const Blob& blob, int v) const {
+  int widest = 0;
+  for (const Run& r : runs_) {
+    if (r.v == v && r.blob == blob.label) widest = std::max(widest, r.u1 - r.u0 + 1);
+  }
+  return widest;
+}
+
+int Detector::count_white(int u0, int u1, int v0, int v1) const {
+  u0 = std::max(u0, 0), v0 = std::max(v0, 0);
+  u1 = std::min(u1, labels_.cols - 1), v1 = std::min(v1, labels_.rows - 1);
+  const auto white = static_cast<std::uint8_t>(white_ + 1);
+  int n = 0;
+  for (int v = v0; v <= v1; ++v) {
+    const auto* row = labels_.ptr<std::uint8_t>(v);
+    for (int u = u0; u <= u1; ++u) n += row[u] == white;
+  }
+  return n;
+}
+
+// Seen from the field, a goal's posts stand at the ends of the goal line, each with the
+// field's wall running on from its outer side and the goal's inside (its floor, sides and
+// back) on the other. A post is a column of the goal's colour standing on the carpet whose
+// outer side is the white wall from its foot up; the edge between them (a clear one, where
+// the inner side is the goal's colour or its floor) places the post's centre half a post's
+// width in, and its foot gives the range. Which post it is, the side the wall is on says.
+void Detector::find_posts(std::size_t goal_index, const cv::Rect& box, const int* bottom,
+                          PostSighting (&found)[2]) {
+  const GoalPosts& ids = posts_[goal_index];
+  if (white_ < 0 || ids.plus_y < 0 || ids.minus_y < 0) return;
+  const Landmark& goal = field_.landmarks[goal_index];
+  const int cols = labels_.cols, rows = labels_.rows;
+  const double h = camera_.height_m, wall = field_.wall_height_m;
+  const auto goal_label = static_cast<std::uint8_t>(table_.index_of(goal.top_colour) + 1);
+  auto goal_share = [&](int u, int v0, int v1) {
+    int n = 0;
+    for (int v = v0; v <= v1; ++v) n += labels_.at<std::uint8_t>(v, u) == goal_label;
+    return static_cast<double>(n) / (v1 - v0 + 1);
+  };
+  for (int wall_left = 1; wall_left >= 0; --wall_left) {
+    const int dir = wall_left ? 1 : -1;  // from the outer edge inwards
+    const int first = wall_left ? box.x : box.x + box.width - 1;
+    const int last = wall_left ? box.x + box.width - 1 : box.x;
+    for (int u = first; u != last + dir; u += dir) {
+      if (bottom[u] < 0) continue;
+      // The post's foot: the lowest row within two posts' widths inwards (its edge leans:
+      // the camera looks down), the width from the range that foot gives, twice over.
+      int foot_u = u;
+      for (int pass = 0; pass < 2; ++pass) {
+        const auto g = camera_.ground_point(foot_u + 0.5, bottom[foot_u] + 1);
+        const double range = g ? std::max(0.1, g->norm()) : 0.1;
+        const int reach = 2 + static_cast<int>(std::ceil(2 * camera_.fx() * 2 *
+                                                         Appearance::post_half_width_m / range));
+        for (int k = 0; k <= reach; ++k) {
+          const int c = u + dir * k;
+          if (c < box.x || c >= box.x + box.width) break;
+          if (bottom[c] > bottom[foot_u]) foot_u = c;
         }
       }
-    };
-    auto foot_range = [&](int u) {
-      const auto g = camera_.ground_point(u + 0.5, bottom[u] + 1);
-      return g ? g->norm() : 1.0;
-    };
-    int a1 = 0, b1 = 0;
-    plateau(u1, foot_range(u1), a1, b1);
-    if (bottom[u1] + 1 >= labels_.rows) continue;  // its foot is cut off
-    const auto first = camera_.ground_point(0.5 * (a1 + b1 + 1), bottom[u1] + 1);
-    if (!first) continue;
-    // The other post: on either side, the lowest column beyond a dip; of the two, the one
-    // that makes the goal as wide as it is. With no dip anywhere (far away, the back is
-    // close behind the posts in the image) the blob's farther end.
-    std::optional<Vec2> second;
-    double best_error = 0.3 * field_.goal_width_m;
-    auto consider = [&](int u2) {
-      if (bottom[u2] < 0 || bottom[u2] + 1 >= labels_.rows) return;
-      int a2 = 0, b2 = 0;
-      plateau(u2, foot_range(u2), a2, b2);
-      const auto p = camera_.ground_point(0.5 * (a2 + b2 + 1), bottom[u2] + 1);
-      if (!p) return;
-      const double error = std::abs((*p - *first).norm() - field_.goal_width_m);
-      if (error < best_error) {
-        best_error = error;
-        second = p;
+      const int foot = bottom[foot_u];
+      if (foot + 1 >= rows || !floor_[labels_.at<std::uint8_t>(foot + 1, foot_u)]) continue;
+      const auto g = camera_.ground_point(foot_u + 0.5, foot + 1);
+      if (!g) continue;
+      const double r = g->norm();
+      if (!in_range(r) || r < 0.15 || r > params_.max_post_range_m) continue;
+      // The post's rows between 30 % and 70 % of its height.
+      const auto top = camera_.project({g->x, g->y, 0.7 * wall - h});
+      const auto low = camera_.project({g->x, g->y, 0.3 * wall - h});
+      if (!top || !low) continue;
+      const int v0 = static_cast<int>(std::floor(top->y)), v1 = static_cast<int>(std::ceil(low->y));
+      if (v0 < 0 || v1 >= foot || v1 < v0) continue;
+      const double width_px = camera_.fx() * 2 * Appearance::post_half_width_m / r;
+      const int w = std::max(1, static_cast<int>(std::lround(width_px)));
+      // Its outer edge in each of those rows (it leans: the camera looks down), near u.
+      double edge_sum = 0;
+      int edge_rows = 0;
+      for (int v = v0; v <= v1; ++v) {
+        const auto* row = labels_.ptr<std::uint8_t>(v);
+        for (int k = -3; k <= 3; ++k) {
+          const int c = u + dir * k;
+          if (c < 1 || c >= cols - 1) break;
+          if (row[c] == goal_label && row[c - dir] != goal_label) {
+            edge_sum += wall_left ? c : c + 1;  // the pixel boundary
+            ++edge_rows;
+            break;
+          }
+        }
       }
-    };
-    bool any_dip = false;
-    for (int dir : {-1, 1}) {
-      const int end = dir < 0 ? box.x - 1 : box.x + box.width;
-      int highest = bottom[u1], u2 = -1;
-      for (int u = dir < 0 ? a1 - 1 : b1 + 1; u != end; u += dir) {
-        if (bottom[u] < 0) continue;
-        highest = std::min(highest, bottom[u]);
-        if (bottom[u] > highest + 1 && (u2 < 0 || bottom[u] > bottom[u2])) u2 = u;
-      }
-      if (u2 >= 0) {
-        any_dip = true;
-        consider(u2);
-      }
+      if (2 * edge_rows < v1 - v0 + 1) continue;
+      const double edge = edge_sum / edge_rows;
+      const int e = static_cast<int>(std::lround(edge)) - (wall_left ? 0 : 1);  // first post column
+      // Its sides and what lies beyond them in view.
+      const int outer = e - dir * 5, inner = e + dir * (w + 4);
+      if (std::min(outer, inner) < 0 || std::max(outer, inner) >= cols) continue;
+      const int n = 4 * (v1 - v0 + 1);
+      const int white_out =
+          count_white(std::min(e - dir * 2, outer), std::max(e - dir * 2, outer), v0, v1);
+      const int white_in = count_white(std::min(e + dir * (w + 1), inner),
+                                       std::max(e + dir * (w + 1), inner), v0, v1);
+      double post_share = 0;
+      for (int k = 0; k < w; ++k) post_share += goal_share(e + dir * k, v0, v1) / w;
+      if (post_share < 0.6 || white_out < 0.5 * n || white_in > 0.2 * n) continue;
+      const double half = std::atan2(Appearance::post_half_width_m, r);
+      const double azimuth = camera_.azimuth(edge, 0.5 * (v0 + v1 + 1)) - dir * half;
+      // From the field, +y is to the left of the goal at +x, to the right of the goal at -x.
+      const bool plus_y = (wall_left == 1) == (goal.position.x > 0);
+      PostSighting& f = found[plus_y ? 0 : 1];
+      f.id = plus_y ? ids.plus_y : ids.minus_y;
+      f.range_m = r;
+      f.azimuth_rad = azimuth;
+      f.box = cv::Rect(std::min(e, e + dir * (w - 1)), v0, w, foot + 1 - v0);
+      break;  // the outermost edge of this kind
     }
-    if (!any_dip) {
-      const int far_end = (a1 - box.x > box.x + box.width - 1 - b1) ? box.x : box.x + box.width - 1;
-      if (far_end < a1 - 2 || far_end > b1 + 2) consider(far_end);
-    }
-    if (!second) continue;
-    const auto left = first, right = second;
-    const Vec2 centre = 0.5 * (*left + *right);
-    const double r = centre.norm();
-    if (!in_range(r)) continue;
-    const double bearing = wrap_angle(centre.angle() + pan);
-    out.landmarks.push_back({lm.id, r, bearing});
-    out.sightings.push_back({Sighting::Kind::kLandmark, lm.id, Team::kBlue, box, bearing, r});
   }
 }
 

@@ -100,6 +100,11 @@ void CameraRenderer::add_static_geometry() {
       Polygon poly;
       poly.corners = {Vec3{p.x, p.y, 0}, Vec3{q.x, q.y, 0}, Vec3{q.x, q.y, z}, Vec3{p.x, p.y, z}};
       poly.colour = palette_.wall;
+      for (const Vec2 end : {p, q}) {
+        if (std::abs(std::abs(end.y) - g) < 1e-9 && std::abs(std::abs(end.x) - hl) < 1e-9) {
+          poly.post = end;
+        }
+      }
       walls_.push_back(poly);
     }
   };
@@ -223,6 +228,7 @@ void CameraRenderer::render(const CameraScene& scene, cv::Mat& out) {
     const Vec2 mid{0.5 * (p.corners[0].x + p.corners[1].x),
                    0.5 * (p.corners[0].y + p.corners[1].y)};
     p.distance = (mid - eye).norm();
+    if (p.post) p.distance = std::max(p.distance, (*p.post - eye).norm() + 1e-3);
     polygons_.push_back(p);
   }
   const double g = 0.5 * field_.goal_width_m, zg = field_.wall_height_m;

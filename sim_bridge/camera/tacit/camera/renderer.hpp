@@ -75,6 +75,9 @@ class CameraRenderer {
     int count = 4;                // 0: the ball's disc
     cv::Vec3b colour;
     double distance = 0;  // painter's order
+    // A wall segment that ends at a goal post: drawn before the post (which stands in front
+    // of the wall's end) however near its middle is.
+    std::optional<Vec2> post;
   };
   void build_texture();
   void add_static_geometry();
