@@ -4,7 +4,8 @@
 // the horizontal field of view, not hidden behind a robot; before its detection probability)
 // and what the camera reports. Ball, robot (with team) and landmark recall, false positives
 // and range/bearing errors, by scene kind and range; printed, and held to what the
-// detections model gives (its recall 0.9, range noise 5 %, bearing noise 2 deg).
+// detections model gives (its recall 0.9, range noise 5 %, bearing noise 2 deg). The camera
+// also reports goal posts by themselves (the model has none): counted with their goal.
 
 #include <gtest/gtest.h>
 
@@ -378,6 +379,27 @@ TEST_F(CameraVsDetections, TellsRobotsCloseTogetherApartWithTheirTeams) {
     EXPECT_LE(c.range_err / c.found, 0.08);
     EXPECT_LE(c.bearing_err / c.found, 2 * kDeg);
     EXPECT_LE(c.false_pos, 0.05 * c.expected);  // invented, or one robot split in two
+  }
+}
+
+// A goal the model sees, the camera reports as the goal or as one of its posts (the posts
+// alone: the goal's other post out of view, or the goal too near): recall was 0.10 / 0.40 /
+// 0.55 at < 0.5 / 0.5-1 / 1-2 m with the goal only. Nothing invented; each post as accurate as
+// the model's sightings.
+TEST_F(CameraVsDetections, SeesAGoalOrOneOfItsPosts) {
+  const Counts c = sum(stats_.goal_or_post, SceneKind::kOpen);
+  ASSERT_GT(c.expected, 100);
+  EXPECT_GE(c.recall(), 0.85);
+  EXPECT_LE(c.range_err / c.found, 0.05);
+  EXPECT_LE(c.bearing_err / c.found, 2 * kDeg);
+  for (SceneKind kind :
+       {SceneKind::kOpen, SceneKind::kHeld, SceneKind::kBeside, SceneKind::kPair}) {
+    const Counts p = sum(stats_.post, kind);
+    SCOPED_TRACE(kind_name(kind));
+    ASSERT_GT(p.found, 50);
+    EXPECT_LE(p.range_err / p.found, 0.05);
+    EXPECT_LE(p.bearing_err / p.found, 1 * kDeg);
+    EXPECT_LE(p.false_pos, 0.01 * p.expected);
   }
 }
 

@@ -16,6 +16,7 @@ constexpr double kPoleHalfWidth_m = 0.02;
 constexpr double kNearPlane_m = 0.01;
 constexpr int kShift = 4;  // sub-pixel bits for OpenCV's polygon and circle filling
 constexpr int kNoiseOffsets = 8192;
+constexpr double kFarCarpet_m = 8.0;  // rows whose carpet is farther ahead show the hall
 
 }  // namespace
 
@@ -32,22 +33,28 @@ CameraRenderer::CameraRenderer(const FieldModel& field, const CameraModel& camer
   build_texture();
   add_static_geometry();
   const int w = camera_.width_px, h = camera_.height_px;
-  ground_x_.resize(static_cast<std::size_t>(w * h));
-  ground_y_.resize(ground_x_.size());
+  // Along an image row the carpet point moves linearly with the column (the ray's height
+  // does not depend on it): per row, where its first column meets the carpet and the step.
+  ground_rows_.resize(static_cast<std::size_t>(h));
   for (int v = 0; v < h; ++v) {
-    for (int u = 0; u < w; ++u) {
-      const auto g = camera_.ground_point(u + 0.5, v + 0.5);
-      const auto i = static_cast<std::size_t>(v * w + u);
-      const bool far = !g || std::hypot(g->x, g->y) > 8.0;
-      ground_x_[i] = far ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(g->x);
-      ground_y_[i] = far ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(g->y);
-    }
+    GroundRow& row = ground_rows_[static_cast<std::size_t>(v)];
+    const auto g0 = camera_.ground_point(0.5, v + 0.5), g1 = camera_.ground_point(1.5, v + 0.5);
+    row.seen = g0 && g1 && g0->x <= kFarCarpet_m;
+    if (!row.seen) continue;
+    row.x = static_cast<float>(g0->x);
+    row.y0 = static_cast<float>(g0->y);
+    row.dy = static_cast<float>(g1->y - g0->y);
   }
   if (noise_.pixel_sigma > 0) {
     std::mt19937_64 rng(0x5eed);
     std::normal_distribution<double> n(0.0, noise_.pixel_sigma);
-    noise_table_.resize(static_cast<std::size_t>(w * h * 3 + kNoiseOffsets));
-    for (auto& x : noise_table_) x = static_cast<std::int8_t>(std::clamp(n(rng), -127.0, 127.0));
+    noise_up_.resize(static_cast<std::size_t>(w * h * 3 + kNoiseOffsets));
+    noise_down_.resize(noise_up_.size());
+    for (std::size_t i = 0; i < noise_up_.size(); ++i) {
+      const int x = static_cast<int>(std::clamp(n(rng), -127.0, 127.0));
+      noise_up_[i] = static_cast<std::uint8_t>(std::max(x, 0));
+      noise_down_[i] = static_cast<std::uint8_t>(std::max(-x, 0));
+    }
   }
   polygons_.reserve(walls_.size() + 64);
   points_.reserve(16);
@@ -86,6 +93,10 @@ void CameraRenderer::build_texture() {
     cv::line(texture_, px(x0, field_.penalty_area_half_width_m),
              px(x1, field_.penalty_area_half_width_m), white, thick);
   }
+  // Per texel: 1 where a line is (the colour is looked up per pixel: a quarter the memory).
+  cv::Mat lines;
+  cv::inRange(texture_, cv::Scalar(palette_.line), cv::Scalar(palette_.line), lines);
+  line_mask_ = lines / 255;
 }
 
 void CameraRenderer::add_static_geometry() {
@@ -205,20 +216,24 @@ void CameraRenderer::render(const CameraScene& scene, cv::Mat& out) {
   const float ex = static_cast<float>(eye.x - texture_x0_m_),
               ey = static_cast<float>(eye.y - texture_y0_m_);
   const float inv = static_cast<float>(1.0 / texture_res_m_);
-  const int tc = texture_.cols, tr = texture_.rows;
+  const int tc = line_mask_.cols, tr = line_mask_.rows;
   const cv::Vec3b bg = palette_.background;  // the floor beyond the carpet, and the hall
+  const cv::Vec3b carpet_colour = palette_.carpet, line_colour = palette_.line;
   for (int v = 0; v < h; ++v) {
     cv::Vec3b* row = out.ptr<cv::Vec3b>(v);
-    const float* gx = ground_x_.data() + static_cast<std::ptrdiff_t>(v) * w;
-    const float* gy = ground_y_.data() + static_cast<std::ptrdiff_t>(v) * w;
-    for (int u = 0; u < w; ++u) {
-      if (std::isnan(gx[u])) {
-        row[u] = bg;
-        continue;
-      }
-      const int tx = static_cast<int>((ex + c * gx[u] - s * gy[u]) * inv);
-      const int ty = static_cast<int>((ey + s * gx[u] + c * gy[u]) * inv);
-      row[u] = (tx >= 0 && ty >= 0 && tx < tc && ty < tr) ? texture_.at<cv::Vec3b>(ty, tx) : bg;
+    const GroundRow& g = ground_rows_[static_cast<std::size_t>(v)];
+    if (!g.seen) {
+      std::fill(row, row + w, bg);
+      continue;
+    }
+    // Texel coordinates of the row's first column and their step per column.
+    float tx = (ex + c * g.x - s * g.y0) * inv, ty = (ey + s * g.x + c * g.y0) * inv;
+    const float dtx = -s * g.dy * inv, dty = c * g.dy * inv;
+    for (int u = 0; u < w; ++u, tx += dtx, ty += dty) {
+      const int ix = static_cast<int>(tx), iy = static_cast<int>(ty);
+      row[u] = (ix >= 0 && iy >= 0 && ix < tc && iy < tr)
+                   ? (line_mask_.ptr<std::uint8_t>(iy)[ix] ? line_colour : carpet_colour)
+                   : bg;
     }
   }
 
@@ -282,13 +297,13 @@ void CameraRenderer::render(const CameraScene& scene, cv::Mat& out) {
   const int blur = static_cast<int>(
       std::lround(std::abs(scene.yaw_rate_radps) * noise_.exposure_s * camera_.fx()));
   if (blur >= 2) cv::blur(out, out, cv::Size(blur, 1));
-  if (!noise_table_.empty()) {
-    const std::int8_t* n = noise_table_.data() + scene.frame_seed % kNoiseOffsets;
-    std::uint8_t* p = out.ptr<std::uint8_t>(0);
+  if (!noise_up_.empty()) {
+    // Every byte plus its noise, saturated: the positive part added, the negative subtracted.
     const int total = w * h * 3;
-    for (int i = 0; i < total; ++i) {
-      p[i] = static_cast<std::uint8_t>(std::clamp(static_cast<int>(p[i]) + n[i], 0, 255));
-    }
+    const std::size_t offset = scene.frame_seed % kNoiseOffsets;
+    cv::Mat bytes = out.reshape(1, 1);
+    cv::add(bytes, cv::Mat(1, total, CV_8U, noise_up_.data() + offset), bytes);
+    cv::subtract(bytes, cv::Mat(1, total, CV_8U, noise_down_.data() + offset), bytes);
   }
 }
 

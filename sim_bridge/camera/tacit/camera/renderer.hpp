@@ -88,13 +88,19 @@ class CameraRenderer {
   CameraModel camera_;
   CameraNoise noise_;
   Palette palette_;
-  cv::Mat texture_;  // the carpet, top down
+  cv::Mat texture_;    // the carpet, top down
+  cv::Mat line_mask_;  // the same, 1 where a line is
   double texture_res_m_ = 0.005;
   double texture_x0_m_ = 0, texture_y0_m_ = 0;
-  std::vector<float> ground_x_, ground_y_;  // per pixel: head-frame carpet point (NaN: sky)
-  std::vector<Polygon> walls_;              // the white walls, in short segments
-  std::vector<Polygon> polygons_;           // this frame's, sorted
-  std::vector<std::int8_t> noise_table_;
+  struct GroundRow {
+    bool seen = false;     // the row meets the carpet (below the horizon, not too far)
+    float x = 0;           // head frame: how far ahead, the same along the row
+    float y0 = 0, dy = 0;  // to the left at the row's first pixel centre, and per column
+  };
+  std::vector<GroundRow> ground_rows_;
+  std::vector<Polygon> walls_;                       // the white walls, in short segments
+  std::vector<Polygon> polygons_;                    // this frame's, sorted
+  std::vector<std::uint8_t> noise_up_, noise_down_;  // the noise's positive, negative parts
   std::vector<cv::Point> points_;
 };
 
