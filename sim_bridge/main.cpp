@@ -267,7 +267,10 @@ class SimBridge {
     for (std::size_t i = 0; i < scenario_.robots.size(); ++i) {
       const sim::SensingFrame f = world_.sense(i);
       msg::RobotSensing& s = sensing_[i];
+      // The image's buffer outlives the sample: the camera renders into it in place.
+      std::vector<std::uint8_t> pixels = std::move(s.image().data());
       s = msg::RobotSensing{};
+      s.image().data() = std::move(pixels);
       s.robot_id(scenario_.robots[i].id);
       s.tick(tick_);
       s.stamp(static_cast<double>(tick_) * scenario_.control_period_s);
@@ -318,13 +321,14 @@ class SimBridge {
     scene.ball = world_.ball_position();
     // The episode's own noise, whatever ran before it: an episode replays alone.
     scene.frame_seed = episode_seed_ + (tick_ - episode_first_tick_) * scenario_.robots.size() + i;
-    camera_->render(scene, frame_);
     auto& image = s.image();
-    image.width(static_cast<std::uint16_t>(frame_.cols));
-    image.height(static_cast<std::uint16_t>(frame_.rows));
+    const CameraModel& cam = camera_->camera();
+    image.data().resize(static_cast<std::size_t>(cam.width_px * cam.height_px * 3));
+    cv::Mat frame(cam.height_px, cam.width_px, CV_8UC3, image.data().data());
+    camera_->render(scene, frame);
+    image.width(static_cast<std::uint16_t>(frame.cols));
+    image.height(static_cast<std::uint16_t>(frame.rows));
     image.encoding(msg::IMAGE_ENCODING_BGR8);
-    const auto* bytes = frame_.ptr<std::uint8_t>(0);
-    image.data().assign(bytes, bytes + frame_.total() * frame_.elemSize());
   }
 
   void resend_sensing() {
@@ -472,7 +476,6 @@ class SimBridge {
   contract::DataWaiter waiter_;
   std::vector<msg::RobotSensing> sensing_ = std::vector<msg::RobotSensing>(16);
   std::optional<camera::CameraRenderer> camera_;  // sensing: camera
-  cv::Mat frame_;
   std::vector<double> previous_pan_;
   std::vector<camera::SceneRobot> others_;
   std::vector<sim::Command> last_cmd_;
