@@ -3,7 +3,8 @@
 # first class that holds a colour wins; anything else is unclassified. Tuned to the sim's
 # camera (sim_bridge/camera/tacit/camera/renderer.hpp, Palette) with its noise and blur.
 # The perception needs orange (ball), robot (the dark bodies), and every colour the field's
-# landmarks are painted in (pink, yellow, blue); green and white are kept for the viewer.
+# landmarks are painted in (pink, yellow, blue); white tells a goal's post by the wall beside
+# it, and green and white are what a robot stands on; both are also kept for the viewer.
 classes:
   - {name: robot, value: [0, 85]}
   - {name: white, saturation: [0, 60], value: [170, 255]}
