@@ -320,6 +320,24 @@ TEST_F(ArbiterTest, AvoidCollisionOverridesEverything) {
                  0);
 }
 
+TEST(AvoidCollision, KeepsEveryAxisInRange) {
+  // Full ahead and full left, a robot 25 cm away just behind the left (bearing 90.5 deg, in the
+  // cone around the 45 deg of motion): removing the approach adds a little forward, beyond
+  // full. Unclamped this was forward 1.009, which the sim rejects (in lockstep it then waited
+  // for the robot's command for ever).
+  const double b = 90.5 * kPi / 180.0;
+  const auto world = WorldBuilder().opponent({0.25 * std::cos(b), 0.25 * std::sin(b)}).build();
+  Decision proposed;
+  proposed.forward = 1.0;
+  proposed.strafe = 1.0;
+  const auto d = avoid_collision(world, proposed, AvoidCollisionParams{});
+  ASSERT_TRUE(d.has_value());
+  EXPECT_LE(d->forward, 1.0);
+  EXPECT_GE(d->forward, 0.99);  // what is left of the approach-free motion, clamped
+  EXPECT_LT(d->strafe, 0.1);    // the part towards the robot is gone
+  EXPECT_GE(d->strafe, -1.0);
+}
+
 TEST_F(ArbiterTest, LearntBehaviorControllerIsAOneMemberParallelSet) {
   std::string solo_text =
       "controller: learnt_behavior\n"

@@ -53,8 +53,11 @@ std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
   // way, so the robot slides past it instead of standing in front of it for ever.
   const double ux = std::cos(nearest_bearing), uy = std::sin(nearest_bearing);
   const double towards = proposed.forward * ux + proposed.strafe * uy;
-  d.forward = proposed.forward - std::max(0.0, towards) * ux;
-  d.strafe = proposed.strafe - std::max(0.0, towards) * uy;
+  // The remainder is no longer than the proposal but one axis may grow (a robot beside and a
+  // little behind, the proposal full ahead and sideways): the axes stay in [-1, 1], or the
+  // command is rejected on the wire and a lockstep sim waits for it for ever.
+  d.forward = std::clamp(proposed.forward - std::max(0.0, towards) * ux, -1.0, 1.0);
+  d.strafe = std::clamp(proposed.strafe - std::max(0.0, towards) * uy, -1.0, 1.0);
   d.explain({"avoid_collision", "nearest_robot", 1.0, -1, nearest_range});
   return d;
 }
