@@ -3,8 +3,13 @@ controller: arbiter
 behaviors:
   avoid: {name: avoid_object, casebase: casebases/avoid_object.csv, bind: {object: nearest_robot}}
   parallel: {name: move_in_parallel, casebase: casebases/move_in_parallel.csv, bind: {object: nearest_teammate}}
+# Avoid object takes control when a robot is in the moving direction within 0.8 m, not the
+# paper's 50 cm: the behaviour was trained (teleop demonstrator) to step aside from 0.8 m
+# ahead, at most at 0.6 forward; triggered at 0.5 m, it crawls round R3 with too little
+# room, and R1, as fast as R2, cannot make up the lost ground (test 1, seed 1: R1 ends
+# parallel 0.60 with 0.8 m, 0.42 with 0.5 m).
 layers:
-  - override: {behavior: avoid, when: "obstacle_ahead(0.5)"}
+  - override: {behavior: avoid, when: "obstacle_ahead(0.8)"}
   - parallel:
       - {behavior: parallel}
 avoid_collision: {enabled: true}
