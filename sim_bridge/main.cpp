@@ -340,14 +340,28 @@ class SimBridge {
   void take_commands(std::optional<std::uint64_t> tick) {
     const auto now = Clock::now();
     for (std::size_t i = 0; i < cmd_in_.size(); ++i) {
-      cmd_in_[i]->take([&](const msg::MotionCommand& c) {
-        if (c.robot_id() != scenario_.robots[i].id) return;  // not this robot's
-        if (tick && c.tick() != *tick) return;               // late answer to an old tick
-        last_cmd_[i] =
-            sim::Command{c.forward(), c.strafe(), c.turn(), static_cast<sim::Action>(c.action())};
-        last_cmd_time_[i] = now;
-        answered_[i] = true;
-      });
+      cmd_in_[i]->take(
+          [&](const msg::MotionCommand& c) {
+            if (c.robot_id() != scenario_.robots[i].id) return;  // not this robot's
+            if (tick && c.tick() != *tick) return;               // late answer to an old tick
+            last_cmd_[i] = sim::Command{c.forward(), c.strafe(), c.turn(),
+                                        static_cast<sim::Action>(c.action())};
+            last_cmd_time_[i] = now;
+            answered_[i] = true;
+          },
+          [&](const msg::MotionCommand& c) {
+            // Out of range (counted by the reader): never acted on. In lockstep it is still
+            // the robot's answer to the tick, so the robot stands for it rather than the run
+            // waiting for ever for a valid one.
+            if (!tick || c.robot_id() != scenario_.robots[i].id || c.tick() != *tick) return;
+            last_cmd_[i] = sim::Command{};
+            last_cmd_time_[i] = now;
+            answered_[i] = true;
+            if (invalid_answers_++ % 100 == 0) {
+              spdlog::warn("tick {}: {}'s command is out of range: it stands this tick ({} so far)",
+                           *tick, c.robot_id(), invalid_answers_);
+            }
+          });
     }
   }
 
@@ -483,6 +497,7 @@ class SimBridge {
   std::vector<bool> answered_;
   std::uint64_t tick_ = 0;
   std::uint64_t episode_seed_ = 0, episode_first_tick_ = 0;  // camera noise
+  std::uint64_t invalid_answers_ = 0;  // out-of-range commands that answered a lockstep tick
   std::uint32_t score_for_ = 0, score_against_ = 0;
   bool stop_ = false;
   bool controlled_ = false;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <set>
 
 #include "launch_run.hpp"
@@ -89,6 +90,58 @@ TEST(Launch, InvalidSamplesAreRejectedCountedAndNeverActedOn) {
   const auto at = json.find("\"rejected_samples\": ");
   ASSERT_NE(at, std::string::npos) << json;
   EXPECT_GT(std::stoll(json.substr(at + 20)), 0) << "the sim never counted the bad commands";
+}
+
+// In lockstep the sim waits for every robot's answer to a tick. An answer out of range is
+// rejected and counted, never acted on, but it is the robot's answer: the robot stands for
+// that tick and the run goes on (it used to wait for a valid answer for ever). The test plays
+// r1's agent itself and answers every tick with forward = 1.5.
+TEST(Launch, AnOutOfRangeLockstepAnswerStandsTheRobotAndTheRunGoesOn) {
+  LaunchRun run;
+  contract::Participant agent({.name = "test_r1", .domain_id = run.domain});
+  auto sensing = agent.reader(topics::kSensing, "r1");
+  auto truth = agent.reader(topics::kSimTruth);
+  auto cmd_out = agent.writer(topics::kCommand, "r1");
+  auto status_out = agent.writer(topics::kAgentStatus, "r1");
+  ChildProcess sim({build_dir() + "/bin/tacit-sim", "--scenario",
+                    deploy_dir() + "/scenarios/eval_get_object.yaml", "--episodes", "1", "--seed",
+                    "1", "--log-level", "info"},
+                   run.env(), run.dir + "/sim.log");
+  std::uint64_t ticks = 0;
+  std::optional<msg::Pose2D> first;
+  double moved = 0;
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (ticks < 40 && sim.running() && std::chrono::steady_clock::now() < deadline) {
+    sensing->take([&](const msg::RobotSensing& s) {
+      msg::MotionCommand c;
+      c.robot_id("r1");
+      c.tick(s.tick());
+      c.stamp(s.stamp());
+      c.forward(1.5f);
+      cmd_out.write(c);
+      msg::AgentStatus st;
+      st.robot_id("r1");
+      st.tick(s.tick());
+      st.stamp(s.stamp());
+      status_out.write(st);
+    });
+    truth->take([&](const msg::SimTruth& t) {
+      if (t.episode() == msg::WARM_UP_EPISODE) return;
+      for (const auto& r : t.robots()) {
+        if (r.robot_id() != "r1") continue;
+        if (!first) first = r.pose();
+        moved = std::max(moved, std::hypot(r.pose().x() - first->x(), r.pose().y() - first->y()));
+      }
+      ++ticks;
+    });
+    std::this_thread::sleep_for(1ms);
+  }
+  sim.signal(SIGINT);
+  EXPECT_TRUE(sim.wait_for(10s));
+  const std::string log = read_file(run.dir + "/sim.log");
+  EXPECT_GE(ticks, 40u) << "the lockstep run stopped at an out-of-range answer\n" << log;
+  EXPECT_LT(moved, 0.001) << "r1 moved on out-of-range commands";
+  EXPECT_NE(log.find("out of range"), std::string::npos) << log;
 }
 
 TEST(Launch, LocalhostProfileSendsNothingOnOtherInterfaces) {

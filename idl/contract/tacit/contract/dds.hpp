@@ -21,6 +21,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tacit/contract/topics.hpp"
@@ -107,13 +108,22 @@ class Reader {
   // speak for its robot) ones. Returns samples taken.
   template <typename F>
   int take(F&& on_sample) {
+    return take(std::forward<F>(on_sample), [](const Msg&) {});
+  }
+  // The same; also calls on_rejected(const Msg&) for each invalid sample that came from a
+  // writer allowed to speak for its robot (so the receiver can tell that robot answered,
+  // without acting on what it said). Samples from other writers are only counted.
+  template <typename F, typename R>
+  int take(F&& on_sample, R&& on_rejected) {
     int n = 0;
     dds::SampleInfo info;
     while (reader_ && reader_->take_next_sample(&scratch_, &info) == ReturnCode::RETCODE_OK) {
       if (!info.valid_data) continue;
       ++n;
-      if (!is_valid(scratch_) || !from_its_robot(info)) {
+      const bool own = from_its_robot(info);
+      if (!is_valid(scratch_) || !own) {
         rejected_.fetch_add(1, std::memory_order_relaxed);
+        if (own) on_rejected(static_cast<const Msg&>(scratch_));
         continue;
       }
       on_sample(static_cast<const Msg&>(scratch_));
