@@ -1,7 +1,11 @@
-# defend_object, learnt from demonstration, driving the robot alone, with the analytical avoid
-# collision on top.
+# defend_object, learnt from demonstration, driving the robot alone: object1 its own goal,
+# object2 the enemy (Table I: the enemy with the ball; with one enemy near, the nearest one).
+# No avoid collision: a defender's job is to stand in the way and hold its ground, and the
+# analytical stop took the push out of the block (a dribbler walked it back into its goal).
 controller: learnt_behavior
 behavior:
   name: defend_object
   casebase: casebases/defend_object.csv
   bind: {object1: own_goal, object2: nearest_opponent}
+avoid_collision: {enabled: false}
+world_model: {opponent_forget_s: 2.0}

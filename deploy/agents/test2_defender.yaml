@@ -1,9 +1,14 @@
-# Test 2 (sec. IV), defender R3: defend object (own goal against the nearest enemy) while
-# an enemy has the ball; otherwise it stands.
+# Test 2 (sec. IV), defender R3: defend object, its own goal against the enemy (Table I: the
+# enemy with the ball; bound to the nearest enemy), all the time rather than only while an
+# enemy is seen with the ball: it stands between that enemy and the goal before the enemy
+# has the ball, and an enemy it does not know of is looked for (defend object turns). No
+# avoid collision: the defender's job is to stand in the way and hold its ground, and the
+# analytical stop took the push out of the block (a dribbler walked it back into its goal).
 controller: arbiter
 behaviors:
   defend: {name: defend_object, casebase: casebases/defend_object.csv, bind: {object1: own_goal, object2: nearest_opponent}}
 layers:
   - parallel:
-      - {behavior: defend, when: "enemy_has_ball"}
-avoid_collision: {enabled: true}
+      - {behavior: defend}
+avoid_collision: {enabled: false}
+world_model: {opponent_forget_s: 2.0}

@@ -44,6 +44,7 @@ struct DemonstratorParams {
   double max_run_s = 20.0;           // a run that has not reached its goal ends after this
   double parallel_distance_m = 0.6;  // move in parallel: the lateral distance trained
   double sideline_y_m = 0.55;        // go sideline: the corridor's distance from the centre line
+  double defend_run_s = 14.0;        // defend object: a run lasts this long
   std::uint64_t seed = 1;
 };
 
