@@ -49,8 +49,8 @@ DemoCommand Demonstrator::command(const TruthSnapshot& now) {
   return c;
 }
 
-DemoCommand Demonstrator::steer_to(const Pose2& me, Vec2 target, double face_rad,
-                                   double speed) const {
+DemoCommand Demonstrator::steer_to(const Pose2& me, Vec2 target, double face_rad, double speed,
+                                   double slow_within_m) const {
   DemoCommand c;
   const Vec2 local = me.to_local(target);
   const double dist = local.norm();
@@ -58,7 +58,7 @@ DemoCommand Demonstrator::steer_to(const Pose2& me, Vec2 target, double face_rad
   // A person does not correct small errors: a dead band, then a proportional turn.
   c.turn = std::abs(heading_error) < 0.08 ? 0.0 : clamp1(params_.turn_gain * heading_error);
   if (dist > 0.04) {
-    const double scale = speed * std::min(1.0, dist / 0.2);
+    const double scale = speed * std::min(1.0, dist / slow_within_m);
     c.forward = clamp1(scale * local.x / dist);
     c.strafe = clamp1(scale * local.y / dist);
   }
@@ -179,7 +179,11 @@ DemoCommand Demonstrator::policy(const TruthSnapshot& seen) {
       }
       target.x = std::clamp(target.x, -field_.half_length() + 0.15, field_.half_length() - 0.15);
       target.y = std::clamp(target.y, -field_.half_width() + 0.15, field_.half_width() - 0.15);
-      c = steer_to(me, target, (a - me.position()).angle(), 1.0);
+      // A keeper steps briskly onto the line: a few centimetres off it, the ball goes by.
+      // Facing up the line (from the goal to the attacker), not the attacker itself: when it
+      // slides along our front, we step across to stay in its way rather than turn on the
+      // spot and let it by.
+      c = steer_to(me, target, (-1.0 * u).angle(), 1.0, 0.08);
       // A run ends after a while, so the trainer sees many different starts.
       if (seen.stamp_s - run_started_s_ > params_.defend_run_s) run_finished_ = true;
       break;

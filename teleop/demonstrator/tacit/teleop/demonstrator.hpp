@@ -62,7 +62,9 @@ class Demonstrator {
 
  private:
   DemoCommand policy(const TruthSnapshot& seen);
-  DemoCommand steer_to(const Pose2& me, Vec2 target, double face_rad, double speed) const;
+  // Walks towards target (full speed from slow_within_m off, slower closer in), facing face_rad.
+  DemoCommand steer_to(const Pose2& me, Vec2 target, double face_rad, double speed,
+                       double slow_within_m = 0.2) const;
 
   Behavior behavior_;
   FieldModel field_;
