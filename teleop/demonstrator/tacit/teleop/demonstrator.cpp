@@ -180,10 +180,7 @@ DemoCommand Demonstrator::policy(const TruthSnapshot& seen) {
       target.x = std::clamp(target.x, -field_.half_length() + 0.15, field_.half_length() - 0.15);
       target.y = std::clamp(target.y, -field_.half_width() + 0.15, field_.half_width() - 0.15);
       // A keeper steps briskly onto the line: a few centimetres off it, the ball goes by.
-      // Facing up the line (from the goal to the attacker), not the attacker itself: when it
-      // slides along our front, we step across to stay in its way rather than turn on the
-      // spot and let it by.
-      c = steer_to(me, target, (-1.0 * u).angle(), 1.0, 0.08);
+      c = steer_to(me, target, (a - me.position()).angle(), 1.0, 0.08);
       // A run ends after a while, so the trainer sees many different starts.
       if (seen.stamp_s - run_started_s_ > params_.defend_run_s) run_finished_ = true;
       break;
