@@ -8,4 +8,4 @@ behavior:
   casebase: casebases/defend_object.csv
   bind: {object1: own_goal, object2: nearest_opponent}
 avoid_collision: {enabled: false}
-world_model: {opponent_forget_s: 2.0}
+world_model: {opponent_forget_s: 2.0, opponent_merge_m: 0.5}

@@ -11,4 +11,4 @@ layers:
   - parallel:
       - {behavior: defend}
 avoid_collision: {enabled: false}
-world_model: {opponent_forget_s: 2.0}
+world_model: {opponent_forget_s: 2.0, opponent_merge_m: 0.5}

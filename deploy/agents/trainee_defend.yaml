@@ -4,4 +4,4 @@
 # they will perceive.
 controller: stopped
 expect_trainer: true
-world_model: {opponent_forget_s: 2.0}
+world_model: {opponent_forget_s: 2.0, opponent_merge_m: 0.5}
