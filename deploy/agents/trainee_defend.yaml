@@ -4,4 +4,8 @@
 # they will perceive.
 controller: stopped
 expect_trainer: true
+# Sightings of the enemy within 0.5 m are one robot (a walking attacker seen again 0.3 m on
+# was a second, stale opponent for 2 s). Its legs' odometry is trusted less than the walkers'
+# (pushing against an attacker, the legs walk and the body stands still).
 world_model: {opponent_forget_s: 2.0, opponent_merge_m: 0.5}
+localization: {odom_trans_sigma_per_m: 0.5}
