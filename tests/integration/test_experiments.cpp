@@ -102,7 +102,7 @@ TEST(Experiments, Test2TwoLearntAttackersAgainstALearntDefender) {
 
 // Issue 3: the shipped defend object case-base, driving R3 alone against the scripted
 // dribbler from 50 seeded starts, ends between the attacker and its goal (no goal against)
-// in 24 of them and concedes 21 when written (the target is 45: not reached yet). The
+// in 25 of them and concedes 20 when written (the target is 45: not reached yet). The
 // thresholds sit just under those figures, so a worse case-base or defender config fails.
 TEST(Experiments, DefendObjectEndsBetweenTheAttackerAndItsGoal) {
   LaunchRun run;
@@ -115,8 +115,8 @@ TEST(Experiments, DefendObjectEndsBetweenTheAttackerAndItsGoal) {
     ASSERT_GE(row.size(), 7u);
     defended += row[6] == "1";
   }
-  EXPECT_GE(defended, 22) << r.log;
-  EXPECT_LE(count_outcome(r, "goal"), 23) << r.log;
+  EXPECT_GE(defended, 23) << r.log;
+  EXPECT_LE(count_outcome(r, "goal"), 22) << r.log;
   EXPECT_EQ(processes_left_with_env(run.domain_entry()), "") << "a process outlived the eval";
 }
 
