@@ -346,6 +346,31 @@ TEST(AvoidCollision, KeepsEveryAxisInRange) {
   EXPECT_GE(d->strafe, -1.0);
 }
 
+TEST_F(ArbiterTest, HoldingTheBallAvoidCollisionLooksFurtherAheadByTheBallReach) {
+  // `toward` walks straight on; an opponent 0.6 m ahead is beyond the 0.32 m trigger (also
+  // with the ball, by default), but not beyond 0.32 + 0.35 m.
+  const auto opponent_ahead = [](bool holding) {
+    WorldBuilder w;
+    w.opponent({0.6, 0}).teammate("r2", {0, -0.6, 0});
+    if (holding) w.holding_ball();
+    return w.ball({0.2, 0}).build();
+  };
+  const auto plain =
+      make("  - parallel: [{behavior: get_ball}]\n", "avoid_collision: {enabled: true}\n");
+  const auto reaching = make("  - parallel: [{behavior: get_ball}]\n",
+                             "avoid_collision: {enabled: true, ball_reach_m: 0.35}\n");
+  expect_command(plain->decide(opponent_ahead(true)), 1, 0, 0);
+  expect_command(reaching->decide(opponent_ahead(false)), 1, 0, 0);
+  const Decision d = reaching->decide(opponent_ahead(true));
+  // Stopped, turning right towards the teammate (bearing -pi/2, turn clamped to -1); not
+  // yet facing it, so no pass.
+  expect_command(d, 0, 0, -1);
+  EXPECT_EQ(d.action, Action::kNone);
+  ASSERT_EQ(d.activation_count, 1u);
+  EXPECT_EQ(d.activations[0].name, "avoid_collision");
+  EXPECT_EQ(d.activations[0].bound_object, "nearest_teammate");
+}
+
 TEST_F(ArbiterTest, LearntBehaviorControllerIsAOneMemberParallelSet) {
   std::string solo_text =
       "controller: learnt_behavior\n"

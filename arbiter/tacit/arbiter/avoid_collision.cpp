@@ -6,11 +6,13 @@
 namespace tacit::arbiter {
 
 AvoidCollisionParams AvoidCollisionParams::from_config(const ConfigNode& node) {
-  node.expect_only({"enabled", "trigger_distance_m", "cone_rad", "pass_aligned_rad", "turn_gain"});
+  node.expect_only({"enabled", "trigger_distance_m", "cone_rad", "ball_reach_m", "pass_aligned_rad",
+                    "turn_gain"});
   AvoidCollisionParams p;
   p.enabled = node.get_or<bool>("enabled", p.enabled);
   p.trigger_distance_m = node.number_or("trigger_distance_m", p.trigger_distance_m, 0.0, 2.0);
   p.cone_rad = node.number_or("cone_rad", p.cone_rad, 0.0, kPi);
+  p.ball_reach_m = node.number_or("ball_reach_m", p.ball_reach_m, 0.0, 0.5);
   p.pass_aligned_rad = node.number_or("pass_aligned_rad", p.pass_aligned_rad, 0.0, kPi);
   p.turn_gain = node.number_or("turn_gain", p.turn_gain, 0.0, 20.0);
   return p;
@@ -25,11 +27,13 @@ std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
   const Pose2& me = world.self_pose();
   const double heading = std::atan2(proposed.strafe, proposed.forward);  // robot frame
   bool imminent = false;
-  double nearest_range = params.trigger_distance_m, nearest_bearing = 0;
+  // Holding the ball, the robot's front is the ball's: it meets a robot in its way sooner.
+  const double trigger =
+      params.trigger_distance_m + (world.holding_ball() ? params.ball_reach_m : 0.0);
+  double nearest_range = trigger, nearest_bearing = 0;
   auto check = [&](Vec2 other) {
     const Polar p = polar_from(me, other);
-    if (p.range < params.trigger_distance_m &&
-        std::abs(wrap_angle(p.bearing - heading)) < params.cone_rad) {
+    if (p.range < trigger && std::abs(wrap_angle(p.bearing - heading)) < params.cone_rad) {
       imminent = true;
       if (p.range <= nearest_range) nearest_range = p.range, nearest_bearing = p.bearing;
     }

@@ -18,7 +18,10 @@ struct AvoidCollisionParams {
   bool enabled = true;
   double trigger_distance_m = 0.32;  // centre to centre: ERS-7 bodies almost touching
   double cone_rad = 0.8;             // half-angle around the direction of motion
-  double pass_aligned_rad = 0.15;    // pass once the teammate is this well ahead
+  // Holding the ball, a robot in the way is looked for this much further out (the ball sits
+  // ahead of the nose, and turning to pass takes time); 0: as without the ball.
+  double ball_reach_m = 0.0;
+  double pass_aligned_rad = 0.15;  // pass once the teammate is this well ahead
   double turn_gain = 1.5;
   static AvoidCollisionParams from_config(const ConfigNode& node);
 };
