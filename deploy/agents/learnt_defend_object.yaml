@@ -1,15 +1,7 @@
-# defend_object, learnt from demonstration, driving the robot alone: object1 its own goal,
-# object2 the enemy (Table I: the enemy with the ball; with one enemy near, the nearest one).
-# No avoid collision: a defender's job is to stand in the way and hold its ground, and the
-# analytical stop took the push out of the block (a dribbler walked it back into its goal).
+# defend_object, learnt from demonstration, driving the robot alone, with the analytical avoid
+# collision on top.
 controller: learnt_behavior
 behavior:
   name: defend_object
   casebase: casebases/defend_object.csv
   bind: {object1: own_goal, object2: nearest_opponent}
-avoid_collision: {enabled: false}
-# Sightings of the enemy within 0.5 m are one robot (a walking attacker seen again 0.3 m on
-# was a second, stale opponent for 2 s). Its legs' odometry is trusted less than the walkers'
-# (pushing against an attacker, the legs walk and the body stands still).
-world_model: {opponent_forget_s: 2.0, opponent_merge_m: 0.5}
-localization: {odom_trans_sigma_per_m: 0.5}

@@ -1,9 +1,6 @@
 # Training scenario for defend_object (deploy/tacit train; keys documented in test2.yaml).
 # The trainee r1 is driven by tacit-teleop; runs restart from varied starts when the
 # trainer asks (sim/control reset), and the trainer stops the sim when it is done.
-# The trainee starts anywhere on its half facing anywhere (sometimes level with or behind the
-# ball or the attacker); the attacker is the scripted dribbler (gets the ball, walks it at the
-# goal and kicks), so the trainer shows standing in its way and stopping it there.
 name: train_defend_object
 clock: lockstep
 sensing: detections
@@ -12,12 +9,12 @@ episode_timeout_s: 25
 seed: 15
 attacking_team: blue
 ball:
-  start: {x: [-0.4, 0.4], y: [-0.55, 0.55]}
+  start: {x: [-0.3, 0.3], y: [-0.5, 0.5]}
 robots:
   - id: r1
     team: yellow
-    config: agents/trainee_defend.yaml
-    start: {x: [0.0, 0.85], y: [-0.6, 0.6], theta_deg: [0, 360]}
+    config: agents/trainee.yaml
+    start: {x: [0.3, 0.85], y: [-0.6, 0.6], theta_deg: [90, 270]}
     noise: {velocity_fraction: 0.05, odometry_fraction: 0.05, range_fraction: 0.05, bearing_deg: 2, detection_probability: 0.9}
   - id: r2
     team: blue

@@ -129,15 +129,7 @@ TEST_F(ArbiterTest, MembersWithoutTheirObjectAreListedButLeftOut) {
 
 TEST_F(ArbiterTest, DefendObjectLooksForTheBallItDefendsAgainst) {
   const auto arbiter = make("  - parallel: [{behavior: defend}]\n");
-  // Not knowing its object2, it turns the short way to face the enemy goal, then stands
-  // there while its head scans.
-  const Vec2 enemy_goal = WorldBuilder().build().field().enemy_goal(WorldBuilder().build().team());
-  const double up_field = (enemy_goal - Vec2{0, 0}).angle();
-  expect_command(arbiter->decide(WorldBuilder(Pose2{0, 0, up_field - 1.0}).build()), 0, 0,
-                 BoundBehavior::kSearchTurn);
-  expect_command(arbiter->decide(WorldBuilder(Pose2{0, 0, up_field + 1.0}).build()), 0, 0,
-                 -BoundBehavior::kSearchTurn);
-  expect_command(arbiter->decide(WorldBuilder(Pose2{0, 0, up_field + 0.2}).build()), 0, 0, 0);
+  expect_command(arbiter->decide(WorldBuilder().build()), 0, 0, BoundBehavior::kSearchTurn);
   expect_command(arbiter->decide(WorldBuilder().ball({0.5, 0}).build()), 0, 1, 0);
 }
 

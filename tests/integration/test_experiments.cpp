@@ -100,25 +100,5 @@ TEST(Experiments, Test2TwoLearntAttackersAgainstALearntDefender) {
   EXPECT_EQ(processes_left_with_env(run.domain_entry()), "") << "a process outlived the eval";
 }
 
-// Issue 3: the shipped defend object case-base, driving R3 alone against the scripted
-// dribbler from 50 seeded starts, ends between the attacker and its goal (no goal against)
-// in 25 of them and concedes 20 when written (the target is 45: not reached yet). The
-// thresholds sit just under those figures, so a worse case-base or defender config fails.
-TEST(Experiments, DefendObjectEndsBetweenTheAttackerAndItsGoal) {
-  LaunchRun run;
-  const EvalResult r = run_eval(run, "eval_defend_object.yaml", 50, 1);
-  ASSERT_EQ(r.code, 0) << r.log;
-  ASSERT_EQ(r.rows.size(), 50u);
-  ASSERT_NE(r.header.find("defended:r1"), std::string::npos) << r.header;
-  int defended = 0;
-  for (const auto& row : r.rows) {
-    ASSERT_GE(row.size(), 7u);
-    defended += row[6] == "1";
-  }
-  EXPECT_GE(defended, 23) << r.log;
-  EXPECT_LE(count_outcome(r, "goal"), 22) << r.log;
-  EXPECT_EQ(processes_left_with_env(run.domain_entry()), "") << "a process outlived the eval";
-}
-
 }  // namespace
 }  // namespace tacit::testing

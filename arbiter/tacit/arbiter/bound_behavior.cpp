@@ -1,7 +1,6 @@
 #include "tacit/arbiter/bound_behavior.hpp"
 
 #include <array>
-#include <cmath>
 #include <exception>
 #include <stdexcept>
 #include <utility>
@@ -115,20 +114,11 @@ BehaviorOutput BoundBehavior::decide(const world_model::WorldModel& world) const
   Decision& d = out.decision;
   const std::string_view name = cbr::behavior_name(learnt_.behavior());
   if (!known) {
-    // Get object looks for what it should get, turning; the others but defend object have
-    // nothing to go on. Defend object looks for the enemy it defends against where an
-    // attack comes from: it turns the short way to face the enemy goal and then stands,
-    // its head scanning (turning on the spot at the start of a run, it turned its back on an
-    // attacker the head had not yet swept past, and lost seconds finding it again).
+    // Get object looks for what it should get, defend object for what it defends against
+    // (a trainer first turns to find the ball); the others have nothing to go on.
     out.contributes = learnt_.behavior() == cbr::Behavior::kGetObject ||
                       learnt_.behavior() == cbr::Behavior::kDefendObject;
-    if (learnt_.behavior() == cbr::Behavior::kDefendObject) {
-      const Vec2 up_field = world.field().enemy_goal(world.team()) - s.robot.position();
-      const double error = wrap_angle(up_field.angle() - s.robot.theta);
-      d.turn = std::abs(error) < kFacingTolerance ? 0.0 : std::copysign(kSearchTurn, error);
-    } else if (out.contributes) {
-      d.turn = kSearchTurn;
-    }
+    if (out.contributes) d.turn = kSearchTurn;
     d.explain({name, bound_object_, 1.0, -1, 0.0});
     return out;
   }

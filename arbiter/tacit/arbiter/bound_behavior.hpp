@@ -51,8 +51,6 @@ class BoundBehavior {
   // Turn command get object and defend object use to look for an object they do not know
   // about.
   static constexpr double kSearchTurn = 0.6;
-  // Defend object, looking for its enemy, stands once it faces the enemy goal this well.
-  static constexpr double kFacingTolerance = 0.35;
 
  private:
   cbr::LearntBehavior learnt_;

@@ -49,8 +49,8 @@ DemoCommand Demonstrator::command(const TruthSnapshot& now) {
   return c;
 }
 
-DemoCommand Demonstrator::steer_to(const Pose2& me, Vec2 target, double face_rad, double speed,
-                                   double slow_within_m) const {
+DemoCommand Demonstrator::steer_to(const Pose2& me, Vec2 target, double face_rad,
+                                   double speed) const {
   DemoCommand c;
   const Vec2 local = me.to_local(target);
   const double dist = local.norm();
@@ -58,7 +58,7 @@ DemoCommand Demonstrator::steer_to(const Pose2& me, Vec2 target, double face_rad
   // A person does not correct small errors: a dead band, then a proportional turn.
   c.turn = std::abs(heading_error) < 0.08 ? 0.0 : clamp1(params_.turn_gain * heading_error);
   if (dist > 0.04) {
-    const double scale = speed * std::min(1.0, dist / slow_within_m);
+    const double scale = speed * std::min(1.0, dist / 0.2);
     c.forward = clamp1(scale * local.x / dist);
     c.strafe = clamp1(scale * local.y / dist);
   }
@@ -142,47 +142,14 @@ DemoCommand Demonstrator::policy(const TruthSnapshot& seen) {
       break;
     }
     case Behavior::kDefendObject: {
-      // Stand between the enemy with the ball and our goal, facing it (Fig. 2e), and stop it
-      // there: onto the attacker-goal line on the goal side of the attacker (round it, wide,
-      // when level with or behind it), as far out as kStandOff_m short of the attacker but
-      // never further than kGuardMax_m from the goal (a keeper, not a chaser, so a sidestep
-      // is followed by a short step), and never giving ground: once the attacker is within
-      // kPress_m, push at it, so a dribbler walking into the block stalls on it. A function
-      // of where the goal and the attacker are relative to the robot only: the defend object
-      // inputs (object1 own goal, object2 the enemy).
-      constexpr double kStandOff_m = 0.45, kGuardMax_m = 0.6, kPress_m = 0.5, kBody_m = 0.25;
-      constexpr double kContact_m = 0.2;
-      const Vec2 g = field_.own_goal(seen.team);
-      // The nearest opponent, as the binding object2: nearest_opponent resolves it (the enemy
-      // with the ball whenever it is the only one near).
-      const Pose2* attacker = nearest(seen.opponents, me.position());
+      // Stand between the attacker and our goal, facing the attacker (Fig. 2e).
+      const Vec2 own_goal = field_.own_goal(seen.team);
+      const Pose2* attacker = nearest(seen.opponents, own_goal);
       if (!attacker) break;
       const Vec2 a = attacker->position();
-      const Vec2 to_goal = g - a;
-      const double len = to_goal.norm();
-      const Vec2 u = len > 1e-6 ? (1.0 / len) * to_goal : Vec2{-forward_dir, 0.0};
-      const Vec2 n{-u.y, u.x};
-      const Vec2 rel = me.position() - a;
-      const double along = rel.x * u.x + rel.y * u.y;  // > 0: on the goal side of the attacker
-      const double across = rel.x * n.x + rel.y * n.y;
-      const double side = across >= 0 ? 1.0 : -1.0;
-      Vec2 target;
-      if (along < 0.15) {
-        target = a + 0.45 * u + (0.4 * side) * n;  // level or behind: round it, wide
-      } else if (along < kPress_m && std::abs(across) < kBody_m) {
-        // On it: push, never give way, at a point short of its centre on the line, so the
-        // push also keeps to the line when the attacker slides along our front.
-        target = a + kContact_m * u;
-      } else {
-        const double out = std::max(kStandOff_m, len - kGuardMax_m);
-        target = a + std::min(along, out) * u;  // onto the line; closer in, never back
-      }
-      target.x = std::clamp(target.x, -field_.half_length() + 0.15, field_.half_length() - 0.15);
-      target.y = std::clamp(target.y, -field_.half_width() + 0.15, field_.half_width() - 0.15);
-      // A keeper steps briskly onto the line: a few centimetres off it, the ball goes by.
-      c = steer_to(me, target, (a - me.position()).angle(), 1.0, 0.08);
-      // A run ends after a while, so the trainer sees many different starts.
-      if (seen.stamp_s - run_started_s_ > params_.defend_run_s) run_finished_ = true;
+      Vec2 guard = own_goal + 0.4 * (a - own_goal);
+      guard.x = std::clamp(guard.x, -field_.half_length() + 0.15, field_.half_length() - 0.15);
+      c = steer_to(me, guard, (a - me.position()).angle(), 1.0);
       break;
     }
   }

@@ -44,7 +44,6 @@ struct DemonstratorParams {
   double max_run_s = 20.0;           // a run that has not reached its goal ends after this
   double parallel_distance_m = 0.6;  // move in parallel: the lateral distance trained
   double sideline_y_m = 0.55;        // go sideline: the corridor's distance from the centre line
-  double defend_run_s = 14.0;        // defend object: a run lasts this long
   std::uint64_t seed = 1;
 };
 
@@ -62,9 +61,7 @@ class Demonstrator {
 
  private:
   DemoCommand policy(const TruthSnapshot& seen);
-  // Walks towards target (full speed from slow_within_m off, slower closer in), facing face_rad.
-  DemoCommand steer_to(const Pose2& me, Vec2 target, double face_rad, double speed,
-                       double slow_within_m = 0.2) const;
+  DemoCommand steer_to(const Pose2& me, Vec2 target, double face_rad, double speed) const;
 
   Behavior behavior_;
   FieldModel field_;
