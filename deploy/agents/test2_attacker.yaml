@@ -6,9 +6,8 @@
 #  v)   get object (enemy goal) holding the ball within 1 m of the goal, weighted 3:1 over
 #       go sideline so the robot turns in to the goal instead of into the corner
 # plus the analytical avoid collision (stop; holding the ball, pass to the nearest teammate).
-# Holding the ball it looks ball_reach_m = 0.35 m further ahead (0.67 m centre to centre, not
-# 0.47 m): it has to turn to its teammate before it can pass, and a defender that goes for the
-# ball reaches it (and knocks it loose) in that time when it is first noticed at 0.47 m.
+# (avoid_collision's ball_reach_m, 0 here, makes a ball holder look further ahead: against a
+# defender that goes for the ball 0.35 m helps, against this one it costs goals; see README.)
 controller: arbiter
 behaviors:
   avoid: {name: avoid_object, casebase: casebases/avoid_object.csv, bind: {object: nearest_robot}}
@@ -23,4 +22,4 @@ layers:
       - {behavior: get_ball, when: "not has_ball and (closest_to_ball or not ball_known)"}
       - {behavior: sideline, when: "has_ball"}
       - {behavior: get_goal, when: "has_ball and goal_within(1.0)", weight: 3}
-avoid_collision: {enabled: true, ball_reach_m: 0.35}
+avoid_collision: {enabled: true}
