@@ -423,7 +423,7 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       const bool trainer_cannot_know =
           (scripted || expected) && trainer_behind && s.tick() <= first_tick;
       // (A person's commands carry tick 0: once one is heard, the robot takes the newest.)
-      if ((scripted || (expected && !trainer)) && trainer_behind && !trainer_cannot_know) {
+      if ((scripted || (expected && !trainer)) && trainer_behind && s.tick() > first_tick) {
         if (waiting_for_trainer_since == Clock::time_point{}) waiting_for_trainer_since = now;
         if (now - waiting_for_trainer_since < max_wait_for_trainer) break;
         ++expired_trainer;

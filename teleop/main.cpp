@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <random>
 
 #include "tacit/config.hpp"
@@ -256,13 +257,12 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
   std::uint32_t seq = 0;
   double trained_s = 0, last_stamp = -1;
   bool reset_asked = false, shutdown_sent = false, finished = false;
-  // The tick each control request came on, by episode. The sim has the request before it
-  // can run that tick, so it never runs it: whether the robot's sample of it exists depends
-  // on timing alone, and it is not recorded (nor any later one of that episode).
-  std::map<std::uint32_t, std::uint64_t> cut_at;
+  // The episode and tick the last control request came on. The sim has the request before
+  // it can run that tick, so it never runs it: whether the robot's sample of it exists
+  // depends on timing alone, and it is not recorded (nor any later one of that episode).
+  std::optional<std::pair<std::uint32_t, std::uint64_t>> cut_at;
   const auto record = [&](const msg::TrainingSample& s) {
-    const auto cut = cut_at.find(s.episode());
-    if (cut == cut_at.end() || s.tick() < cut->second) {
+    if (!cut_at || s.episode() != cut_at->first || s.tick() < cut_at->second) {
       recorder.on_sample(s);
     } else {
       recorder.skip(s);
@@ -308,7 +308,7 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
         reset.seed(reset_rng());
         control_out.write(reset);
         delivered();
-        cut_at.emplace(t.episode(), t.tick());
+        cut_at = std::make_pair(t.episode(), t.tick());
         reset_asked = true;
       }
       if (trained_s >= o.duration_s) {
@@ -319,7 +319,7 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
         delivered();
         shutdown_sent = true;
         shutdown_at = Clock::now();
-        cut_at.emplace(t.episode(), t.tick());
+        cut_at = std::make_pair(t.episode(), t.tick());
         spdlog::info("demonstrator: {:.0f} s trained, stopping the sim", trained_s);
       }
       teleop_out.write(teleop_command(o.robot, o.behavior, ++seq, t.tick(), t.stamp(), true,
