@@ -40,6 +40,13 @@ DemoCommand Demonstrator::command(const TruthSnapshot& now) {
   while (seen_.size() > 1 && seen_[1].stamp_s <= now.stamp_s - params_.reaction_delay_s) {
     seen_.pop_front();
   }
+  // Move in parallel: hands off the stick until the teammate has found itself. Its pose is
+  // the one its own filter shares, which wanders for about a second after a new start; what
+  // the trainer does meanwhile (from the truth) would be recorded against that wrong pose.
+  if (behavior_ == Behavior::kMoveInParallel &&
+      now.stamp_s - run_started_s_ < params_.parallel_settle_s) {
+    return {};
+  }
   DemoCommand c = policy(seen_.front());
   std::normal_distribution<double> tremble(0.0, params_.axis_noise);
   c.forward = clamp1(c.forward + tremble(rng_));
@@ -129,7 +136,7 @@ DemoCommand Demonstrator::policy(const TruthSnapshot& seen) {
       if (!mate) break;
       const double dy = me.y - mate->y;
       if (std::abs(dy) > 0.1) parallel_side_ = dy > 0 ? 1.0 : -1.0;
-      const double limit = field_.half_width() - 0.15;
+      const double limit = field_.half_width() - 0.1;
       auto room = [&](double s) {
         return std::abs(std::clamp(mate->y + s * params_.parallel_distance_m, -limit, limit) -
                         mate->y);
@@ -138,7 +145,16 @@ DemoCommand Demonstrator::policy(const TruthSnapshot& seen) {
       if (room(side) < 0.5 * params_.parallel_distance_m) side = -side;
       const Vec2 target{mate->x,
                         std::clamp(mate->y + side * params_.parallel_distance_m, -limit, limit)};
-      c = steer_to(me, target, theta_ref, 1.0);
+      // Each stick axis on its own, as a person drives beside a walking teammate: full ahead
+      // while level or behind (the teammate walks at full speed too, so anything less falls
+      // behind), easing off only once parallel_lead_m ahead of level; and strafe from its own
+      // error, so a side correction never costs ground. Steering along the unit vector to
+      // the target instead gave up forward speed for every side error and trailed 0.4 m.
+      const Vec2 local = me.to_local(target);
+      const double heading_error = wrap_angle(theta_ref - me.theta);
+      c.turn = std::abs(heading_error) < 0.08 ? 0.0 : clamp1(params_.turn_gain * heading_error);
+      c.forward = clamp1((local.x + params_.parallel_lead_m) / params_.parallel_lead_m);
+      c.strafe = clamp1(local.y / params_.parallel_side_band_m);
       break;
     }
     case Behavior::kDefendObject: {

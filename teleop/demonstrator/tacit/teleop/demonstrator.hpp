@@ -38,12 +38,15 @@ struct DemoCommand {
 };
 
 struct DemonstratorParams {
-  double reaction_delay_s = 0.2;     // acts on the truth this old (>= 0.15 s, like a person)
-  double axis_noise = 0.08;          // std dev of the hand's tremble on each axis
-  double turn_gain = 1.2;            // how hard the trainer turns per radian of error
-  double max_run_s = 20.0;           // a run that has not reached its goal ends after this
-  double parallel_distance_m = 0.6;  // move in parallel: the lateral distance trained
-  double sideline_y_m = 0.55;        // go sideline: the corridor's distance from the centre line
+  double reaction_delay_s = 0.2;       // acts on the truth this old (>= 0.15 s, like a person)
+  double axis_noise = 0.08;            // std dev of the hand's tremble on each axis
+  double turn_gain = 1.2;              // how hard the trainer turns per radian of error
+  double max_run_s = 20.0;             // a run that has not reached its goal ends after this
+  double parallel_distance_m = 0.6;    // move in parallel: the lateral distance trained
+  double parallel_lead_m = 0.15;       // move in parallel: full ahead until this far ahead of level
+  double parallel_side_band_m = 0.15;  // move in parallel: full strafe from this side error
+  double parallel_settle_s = 1.0;      // move in parallel: stick left alone this long after a start
+  double sideline_y_m = 0.55;          // go sideline: the corridor's distance from the centre line
   std::uint64_t seed = 1;
 };
 
