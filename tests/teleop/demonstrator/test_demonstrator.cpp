@@ -1,5 +1,6 @@
 // The scripted trainer: it reacts late like a person, and in move in parallel it keeps to
-// the side of its teammate it is on, crossing over only when that side has no room.
+// the side of its teammate it is on, crossing over only when that side has no room, drives
+// each stick axis on its own, and waits at a run's start while the teammate settles.
 
 #include <gtest/gtest.h>
 
@@ -48,6 +49,7 @@ TEST(Demonstrator, MoveInParallelKeepsToTheSideItIsOn) {
   for (double run_seed : {1.0, 2.0, 3.0, 4.0}) {
     DemonstratorParams p = quiet();
     p.reaction_delay_s = 0.0;
+    p.parallel_settle_s = 0.0;
     p.seed = static_cast<std::uint64_t>(run_seed);
     Demonstrator d(Behavior::kMoveInParallel, FieldModel::standard(), p);
     d.start_run(0.0);
@@ -66,13 +68,53 @@ TEST(Demonstrator, MoveInParallelKeepsToTheSideItIsOn) {
 TEST(Demonstrator, MoveInParallelCrossesOverWhenItsSideHasNoRoom) {
   DemonstratorParams p = quiet();
   p.reaction_delay_s = 0.0;
+  p.parallel_settle_s = 0.0;
   Demonstrator d(Behavior::kMoveInParallel, FieldModel::standard(), p);
   d.start_run(0.0);
   // The teammate walks 0.1 m from the left wall's corridor limit; the trainer, left of it,
   // has no room there and goes round to its right (strafe < 0).
-  const double limit = FieldModel::standard().half_width() - 0.15;
+  const double limit = FieldModel::standard().half_width() - 0.15;  // 0.05 m of room left
   const DemoCommand c = d.command(parallel_scene(0.0, {0.0, limit, 0}, {-0.5, limit - 0.15, 0}));
   EXPECT_LT(c.strafe, 0.0);
+}
+
+TEST(Demonstrator, MoveInParallelCorrectsTheSideWithoutGivingUpSpeed) {
+  DemonstratorParams p = quiet();
+  p.reaction_delay_s = 0.0;
+  p.parallel_settle_s = 0.0;
+  Demonstrator d(Behavior::kMoveInParallel, FieldModel::standard(), p);
+  d.start_run(0.0);
+  // Level with the teammate but 0.3 m too close, facing up the field: full ahead (it walks at
+  // full speed too) and full strafe out at the same time.
+  const DemoCommand level = d.command(parallel_scene(0.0, {-0.2, 0.3, 0}, {-0.2, 0.0, 0}));
+  EXPECT_DOUBLE_EQ(level.forward, 1.0);
+  EXPECT_DOUBLE_EQ(level.strafe, 1.0);
+  // Behind it at the right distance: full ahead, no side step.
+  const DemoCommand behind = d.command(parallel_scene(0.1, {-0.6, 0.6, 0}, {-0.2, 0.0, 0}));
+  EXPECT_DOUBLE_EQ(behind.forward, 1.0);
+  EXPECT_NEAR(behind.strafe, 0.0, 1e-9);
+  // Well ahead of it: back (forward < 0).
+  const DemoCommand ahead = d.command(parallel_scene(0.2, {0.3, 0.6, 0}, {-0.2, 0.0, 0}));
+  EXPECT_LT(ahead.forward, 0.0);
+}
+
+TEST(Demonstrator, MoveInParallelLeavesTheStickAloneWhileTheTeammateSettles) {
+  DemonstratorParams p = quiet();
+  p.reaction_delay_s = 0.0;
+  p.parallel_settle_s = 1.0;
+  Demonstrator d(Behavior::kMoveInParallel, FieldModel::standard(), p);
+  d.start_run(10.0);
+  // Far behind the teammate: from the run's first tick (10.0) to 1 s on, nothing at all.
+  TruthSnapshot far_behind = parallel_scene(10.0, {-0.8, 0.3, 0}, {0.0, 0.0, 0});
+  for (double t : {10.0, 10.5, 10.9}) {
+    far_behind.stamp_s = t;
+    const DemoCommand early = d.command(far_behind);
+    EXPECT_EQ(early.forward, 0.0) << t;
+    EXPECT_EQ(early.strafe, 0.0) << t;
+    EXPECT_EQ(early.turn, 0.0) << t;
+  }
+  far_behind.stamp_s = 11.0;
+  EXPECT_GT(d.command(far_behind).forward, 0.5);
 }
 
 }  // namespace
