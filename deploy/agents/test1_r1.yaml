@@ -6,8 +6,9 @@ behaviors:
 # Avoid object takes control when a robot is in the moving direction within 0.8 m, not the
 # paper's 50 cm: the behaviour was trained (teleop demonstrator) to step aside from 0.8 m
 # ahead, at most at 0.6 forward; triggered at 0.5 m, it crawls round R3 with too little
-# room, and R1, as fast as R2, cannot make up the lost ground (test 1, seed 1: R1 ends
-# parallel 0.60 with 0.8 m, 0.42 with 0.5 m).
+# room, and R1, as fast as R2, cannot make up the lost ground (test 1, seed 1, 100 episodes:
+# R1 ends parallel 0.85 with 0.8 m, 0.54 with 0.5 m; 0.7-1.0 m with cones of 0.6-0.9 rad
+# instead of 0.5 gave 0.77-0.82).
 layers:
   - override: {behavior: avoid, when: "obstacle_ahead(0.8)"}
   - parallel:

@@ -44,7 +44,8 @@
 # obstacle's range and bearing, no wall) steps away from the side the obstacle is on, so with
 # R3 just inside R1's line R1 stepped towards the wall, where there is no room to pass, and
 # was held there (seed 1, 100 episodes, R3 at y in [0.4, 0.6]: R1 ends parallel 0.47 with the
-# 0.8 m trigger of agents/test1_r1.yaml, 0.35 with 0.5 m; here 0.60 and 0.42).
+# 0.8 m trigger of agents/test1_r1.yaml, 0.35 with 0.5 m; here 0.60 and 0.42 with the move
+# in parallel of the unit-vector trainer, 0.85 and 0.54 with the per-axis one).
 name: test1
 clock: lockstep
 sensing: detections
