@@ -136,6 +136,9 @@ DemoCommand Demonstrator::policy(const TruthSnapshot& seen) {
       if (!mate) break;
       const double dy = me.y - mate->y;
       if (std::abs(dy) > 0.1) parallel_side_ = dy > 0 ? 1.0 : -1.0;
+      // As far out as a body fits (0.1 m from the wall): 0.15 m made the trainer content
+      // with 0.45 m beside a teammate walking off-centre, cases the case-base cannot tell from
+      // the free field (it sees no wall), and test 1's R1 then ended 0.4 m beside R2.
       const double limit = field_.half_width() - 0.1;
       auto room = [&](double s) {
         return std::abs(std::clamp(mate->y + s * params_.parallel_distance_m, -limit, limit) -
