@@ -370,10 +370,12 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       if (pending.size() > kMaxPending) pending.pop_front();
     });
     while (!pending.empty()) {
-      const msg::RobotSensing s = pending.front();
+      // Not a copy (a camera image is 100 KB): the sample leaves `pending` once answered, and
+      // nothing below adds to `pending` meanwhile.
+      const msg::RobotSensing& s = pending.front();
       if (answered_any && s.episode() == episode && s.tick() <= last_tick) {
-        pending.pop_front();
         if (s.tick() == last_tick) cmd_out.write(last_cmd);  // the sim re-asked: same answer
+        pending.pop_front();
         continue;
       }
       const auto now = Clock::now();
@@ -432,7 +434,6 @@ int run(const std::string& robot, Team team, const std::string& config_path,
                     s.tick(), max_wait_for_trainer.count());
       }
       waiting_for_trainer_since = Clock::time_point{};
-      pending.pop_front();
       if (s.episode() != episode) {
         episode = s.episode();
         core.start_episode(s.episode_seed());
@@ -560,6 +561,7 @@ int run(const std::string& robot, Team team, const std::string& config_path,
         training_out.write(
             training_sample(core, s, cmd, trainer->behavior().to_string(), ++training_seq));
       }
+      pending.pop_front();  // s is gone from here
     }
     if (republishing && Clock::now() >= republish_at) {
       for (const auto& p : recent_poses) pose_out.write(p);

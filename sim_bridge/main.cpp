@@ -66,6 +66,9 @@ class SimBridge {
     }
     waiter_.attach(*control_in_);
     if (scenario.sensing == sim::SensingMode::kCamera) {
+      // One small frame at a time: OpenCV's thread pool (the motion blur) costs more CPU than
+      // it saves, on cores the agents need.
+      cv::setNumThreads(0);
       camera_.emplace(FieldModel::standard(), CameraModel::ers7(),
                       camera::CameraNoise{scenario.camera.pixel_noise, scenario.camera.exposure_s});
       previous_pan_.resize(scenario.robots.size(), 0.0);
