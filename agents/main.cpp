@@ -204,7 +204,9 @@ int run(const std::string& robot, Team team, const std::string& config_path,
   contract::Participant participant({.name = "tacit_agent_" + robot});
   auto sensing = participant.reader(topics::kSensing, robot);
   auto team_poses = participant.reader(topics::kTeamPose);
-  // Teammates' statuses: a second sign of life beside their poses (see mate_heard_at).
+  // Teammates' statuses: a second sign of life beside their poses (see mate_heard_at). Only
+  // in real time: in lockstep no teammate is ever dropped for silence, so the reader is
+  // closed there (six samples a tick fewer for a team of three to deliver).
   auto statuses = participant.reader(topics::kAgentStatus);
   auto game = participant.reader(topics::kGameState);
   auto cmd_out = participant.writer(topics::kCommand, robot);
@@ -311,6 +313,11 @@ int run(const std::string& robot, Team team, const std::string& config_path,
         if (id != robot && p.team() == static_cast<std::uint8_t>(team)) roster.push_back(id);
       }
       for (const auto& id : mates.set_roster(std::move(roster))) core.world().forget_teammate(id);
+      if (lockstep && statuses) {
+        participant.close(statuses);
+      } else if (!lockstep && !statuses) {
+        statuses = participant.reader(topics::kAgentStatus);
+      }
       if (!roster_known) spdlog::debug("agent {}: roster of {} players", robot, g.players().size());
       roster_known = true;
     });
@@ -321,15 +328,16 @@ int run(const std::string& robot, Team team, const std::string& config_path,
         mates.add(p);
       }
     });
-    statuses->take([&](const msg::AgentStatus& st) {
-      if (const auto it = mate_heard_at.find(st.robot_id()); it != mate_heard_at.end()) {
-        auto& heard = mate_heard_tick[st.robot_id()];
-        if (st.tick() > heard) {  // news: its pose of that tick was lost or is late
-          heard = st.tick();
-          it->second = Clock::now();
+    if (statuses)
+      statuses->take([&](const msg::AgentStatus& st) {
+        if (const auto it = mate_heard_at.find(st.robot_id()); it != mate_heard_at.end()) {
+          auto& heard = mate_heard_tick[st.robot_id()];
+          if (st.tick() > heard) {  // news: its pose of that tick was lost or is late
+            heard = st.tick();
+            it->second = Clock::now();
+          }
         }
-      }
-    });
+      });
     for (auto it = mate_heard_at.begin(); it != mate_heard_at.end();) {
       const auto now = Clock::now();
       if (lockstep || now - it->second <= pose_lease || now - stepped_at > pose_lease) {
