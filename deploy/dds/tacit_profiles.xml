@@ -224,7 +224,10 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
     </data_reader>
 
-    <!-- Control requests and training samples: reliable, nothing lost. -->
+    <!-- Control requests and training samples: reliable, nothing lost. A keep-all writer
+         rarely piggybacks a heartbeat on its data, so readers acknowledge on the periodic
+         one: every 100 ms rather than Fast DDS's 3 s, or a trainer waiting for the sim to
+         acknowledge a reset waited 2 s on each (a training ran at a fifth of its speed). -->
     <data_writer profile_name="reliable_writer">
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -232,6 +235,7 @@
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="reliable_reader">
       <qos>
