@@ -153,6 +153,7 @@ struct Options {
   std::string device = "/dev/input/js0", joystick_config;
   double duration_s = 420;  // sim seconds of teleoperation (the paper: 5-10 minutes)
   std::uint64_t seed = 1;
+  bool play = false;  // demonstrator: drive in someone else's episodes, never reset or stop the sim
 };
 
 training::TrainingLogHeader log_header(const Options& o, teleop::Behavior behavior,
@@ -301,7 +302,7 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
                        request);
         }
       };
-      if (demo.run_finished() && !reset_asked) {
+      if (demo.run_finished() && !reset_asked && !o.play) {
         msg::SimControl reset;
         reset.request_id(++request);
         reset.command(msg::SIM_RESET);
@@ -311,7 +312,7 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
         cut_at = std::make_pair(t.episode(), t.tick());
         reset_asked = true;
       }
-      if (trained_s >= o.duration_s) {
+      if (trained_s >= o.duration_s && !o.play) {
         msg::SimControl stop;
         stop.request_id(++request);
         stop.command(msg::SIM_SHUTDOWN);
@@ -351,6 +352,10 @@ int main(int argc, char** argv) {
   app.add_option("--duration-s", o.duration_s, "demonstrator: sim seconds of training")
       ->check(CLI::Range(1.0, 36000.0));
   app.add_option("--seed", o.seed, "demonstrator: seed of its noise and of the run starts");
+  app.add_flag("--play", o.play,
+               "demonstrator: play in the episodes another tool runs (e.g. tacit-eval, to measure "
+               "the trainer itself), never resetting or stopping the sim; ends when the sim has "
+               "finished");
   app.add_option("--device", o.device, "joystick: the device (or a FIFO of js_event records)");
   app.add_option("--joystick-config", o.joystick_config, "joystick: axis map YAML");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error");
