@@ -154,6 +154,9 @@ struct Options {
   double duration_s = 420;  // sim seconds of teleoperation (the paper: 5-10 minutes)
   std::uint64_t seed = 1;
   bool play = false;  // demonstrator: drive in someone else's episodes, never reset or stop the sim
+  // demonstrator: what it acts on: the sim's truth, or the robot's own belief (its pose
+  // estimate, the opponent it knows of) in place of all of it, of its pose or of the opponent
+  std::string sees = "truth";
 };
 
 training::TrainingLogHeader log_header(const Options& o, teleop::Behavior behavior,
@@ -262,7 +265,10 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
   // it can run that tick, so it never runs it: whether the robot's sample of it exists
   // depends on timing alone, and it is not recorded (nor any later one of that episode).
   std::optional<std::pair<std::uint32_t, std::uint64_t>> cut_at;
+  // The robot's latest belief (own pose, nearest opponent), for a trainer that acts on it.
+  std::optional<msg::TrainingSample> belief;
   const auto record = [&](const msg::TrainingSample& s) {
+    belief = s;
     if (!cut_at || s.episode() != cut_at->first || s.tick() < cut_at->second) {
       recorder.on_sample(s);
     } else {
@@ -280,8 +286,26 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
     truth->take([&](const msg::SimTruth& t) {
       if (t.episode() == msg::WARM_UP_EPISODE || shutdown_sent) return;
       bool found = false;
-      const teleop::TruthSnapshot snap = snapshot(t, o.robot, team, found);
+      teleop::TruthSnapshot snap = snapshot(t, o.robot, team, found);
       if (!found) return;
+      if (o.sees != "truth") {
+        // What the robot believes instead of the truth (nothing before its first sample of
+        // the episode): its pose estimate, the opponent its world model holds, or both.
+        const bool pose = o.sees != "belief_opponent", opponent = o.sees != "belief_pose";
+        const bool fresh = belief && belief->episode() == t.episode();
+        if (pose && fresh) {
+          snap.trainee = {belief->pose().x(), belief->pose().y(), belief->pose().theta()};
+        }
+        if (opponent) {
+          snap.opponents.clear();
+          snap.opponent_holds_ball.clear();
+          if (fresh && belief->nearest_opponent().valid()) {
+            snap.opponents.push_back(
+                {belief->nearest_opponent().x(), belief->nearest_opponent().y(), 0.0});
+            snap.opponent_holds_ball.push_back(false);
+          }
+        }
+      }
       if (t.episode() != episode) {
         episode = t.episode();
         demo.start_run(t.stamp());
@@ -356,6 +380,11 @@ int main(int argc, char** argv) {
                "demonstrator: play in the episodes another tool runs (e.g. tacit-eval, to measure "
                "the trainer itself), never resetting or stopping the sim; ends when the sim has "
                "finished");
+  app.add_option("--sees", o.sees,
+                 "demonstrator: acts on the sim's truth, or on the robot's own belief (from its "
+                 "training samples: pose estimate and the opponent it knows of) for all of it, "
+                 "for its pose only or for the opponent only")
+      ->check(CLI::IsMember({"truth", "belief", "belief_pose", "belief_opponent"}));
   app.add_option("--device", o.device, "joystick: the device (or a FIFO of js_event records)");
   app.add_option("--joystick-config", o.joystick_config, "joystick: axis map YAML");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error");
