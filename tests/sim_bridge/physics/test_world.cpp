@@ -181,6 +181,46 @@ TEST(World, HeldBallIsNotStolen) {
   EXPECT_EQ(w.ball_holder(), 0);
 }
 
+// An ERS-7 holds the ball under its chin: a robot walking into it from the side or at a slant
+// pushes the holder, ball and all, and never knocks the ball loose (the weld of old was pulled
+// apart so, and the defender took the ball).
+TEST(World, HeldBallIsNotKnockedLooseFromTheSideOrAtASlant) {
+  for (const double approach_deg : {90.0, 60.0, 30.0, -30.0, -60.0, -90.0}) {
+    World w(FieldModel::standard(), make_scenario(2));
+    const Pose2 holder{-0.3, 0.0, 0.0};
+    const Vec2 ball = mouth(w, holder);
+    // The thief starts 0.3 m from the ball on the bearing approach_deg and walks at it.
+    const double a = approach_deg * kPi / 180.0;
+    const Pose2 thief{ball.x + 0.3 * std::cos(a), ball.y + 0.3 * std::sin(a), wrap_angle(a + kPi)};
+    w.place({holder, thief}, ball);
+    w.tick();
+    ASSERT_EQ(w.ball_holder(), 0) << approach_deg;
+    w.set_command(0, {0.3, 0.0, 0.0, Action::kNone});  // the holder keeps walking slowly
+    for (int k = 0; k < 30; ++k) {
+      w.set_command(1, {1.0, 0.0, 0.0, Action::kNone});
+      w.tick();
+      ASSERT_EQ(w.ball_holder(), 0) << "approach " << approach_deg << " deg, tick " << k;
+      EXPECT_LT((w.ball_position() - mouth(w, w.robot_pose(0))).norm(), 0.01)
+          << "approach " << approach_deg << " deg, tick " << k;
+    }
+    // The thief did reach the ball: it pushed the holder off its straight line.
+    EXPECT_GT(std::abs(w.robot_pose(0).y) + std::abs(w.robot_pose(0).theta), 0.02) << approach_deg;
+  }
+}
+
+// Only a kick or a pass lets go: a held ball goes where the holder goes, into the goal too.
+TEST(World, HeldBallMovesWithItsHolderAndIsReportedThere) {
+  World w(FieldModel::standard(), make_scenario(1));
+  place_holding(w, {0.0, 0.0, 0.0});
+  w.set_command(0, {1.0, 0.5, 0.5, Action::kNone});
+  run(w, 10);
+  ASSERT_EQ(w.ball_holder(), 0);
+  const Pose2 p = w.robot_pose(0);
+  EXPECT_LT((w.ball_position() - mouth(w, p)).norm(), 0.01);
+  EXPECT_GT(w.ball_velocity().norm(), 0.1);  // moving with the robot
+  EXPECT_NEAR(w.sense(0).objects[0].range_m, (mouth(w, p) - p.position()).norm(), 0.01);
+}
+
 TEST(World, GoalInTheYellowGoalIsAGoalForBlue) {
   World w(FieldModel::standard(), make_scenario(1));
   place_holding(w, {0.5, 0.05, 0.0});
