@@ -363,6 +363,76 @@ TEST_F(ArbiterTest, HoldingTheBallAvoidCollisionLooksFurtherAheadByTheBallReach)
   EXPECT_EQ(d.activations[0].bound_object, "nearest_teammate");
 }
 
+TEST_F(ArbiterTest, HoldingTheBallAvoidCollisionWatchesTheBallConeForADefenderAtTheSide) {
+  // `toward` walks straight on; the defender 0.3 m away at 80 deg left, about to pin the holder
+  // against the sideline, is outside the 0.8 rad cone but inside a 1.6 rad holder's cone.
+  const double b = 80.0 * kPi / 180.0;
+  const auto pinned = [&](bool holding) {
+    WorldBuilder w;
+    w.opponent({0.3 * std::cos(b), 0.3 * std::sin(b)}).teammate("r2", {-0.2, 0.8, 0});
+    if (holding) w.holding_ball();
+    return w.ball({0.2, 0}).build();
+  };
+  const auto plain =
+      make("  - parallel: [{behavior: get_ball}]\n", "avoid_collision: {enabled: true}\n");
+  const auto wide = make("  - parallel: [{behavior: get_ball}]\n",
+                         "avoid_collision: {enabled: true, ball_cone_rad: 1.6}\n");
+  expect_command(plain->decide(pinned(true)), 1, 0, 0);
+  expect_command(wide->decide(pinned(false)), 1, 0, 0);  // without the ball: the plain cone
+  const Decision d = wide->decide(pinned(true));
+  expect_command(d, 0, 0, 1);  // stopped, turning left to the teammate behind the left
+  ASSERT_EQ(d.activation_count, 1u);
+  EXPECT_EQ(d.activations[0].bound_object, "nearest_teammate");
+}
+
+TEST_F(ArbiterTest, CommittedToAPassTheHolderTurnsOnUntilItPasses) {
+  // The opponent straight ahead triggers the pass to the teammate at the left; next period the
+  // opponent is gone from view (the turn took it out of the cone). Committed, the holder goes
+  // on turning and passes once facing the teammate; otherwise it walks on at once.
+  const auto config = [](bool commit) {
+    return std::string("avoid_collision: {enabled: true, turn_gain: 3.0, commit_to_pass: ") +
+           (commit ? "true" : "false") + "}\n";
+  };
+  for (const bool commit : {true, false}) {
+    const auto arbiter = make("  - parallel: [{behavior: get_ball}]\n", config(commit));
+    const Pose2 mate{0.0, 0.8, 0};
+    const Decision first = arbiter->decide(WorldBuilder()
+                                               .holding_ball()
+                                               .ball({0.2, 0})
+                                               .opponent({0.25, 0})
+                                               .teammate("r2", mate)
+                                               .build());
+    expect_command(first, 0, 0, 1);
+    const Decision turning = arbiter->decide(
+        WorldBuilder({0, 0, 0.6}).holding_ball().ball({0.2, 0}).teammate("r2", mate).build());
+    if (!commit) {
+      expect_command(turning, 1, 0, 0);
+      continue;
+    }
+    EXPECT_NEAR(turning.turn, 1.0, 1e-12) << "still 0.97 rad from the teammate";
+    EXPECT_EQ(turning.action, Action::kNone);
+    EXPECT_EQ(turning.activations[0].name, "avoid_collision");
+    const Decision pass = arbiter->decide(
+        WorldBuilder({0, 0, 1.5}).holding_ball().ball({0.2, 0}).teammate("r2", mate).build());
+    EXPECT_EQ(pass.action, Action::kPass);
+    EXPECT_NEAR(pass.turn, 3.0 * (kPi / 2 - 1.5), 1e-9);
+    // Passed: the ball is gone and the commitment with it.
+    expect_command(
+        arbiter->decide(WorldBuilder({0, 0, 1.5}).ball({0.6, 0}).teammate("r2", mate).build()), 1,
+        0, 0);
+    // A committed holder that loses the ball (the pass never made) walks on, too.
+    arbiter->decide(WorldBuilder()
+                        .holding_ball()
+                        .ball({0.2, 0})
+                        .opponent({0.25, 0})
+                        .teammate("r2", mate)
+                        .build());
+    expect_command(
+        arbiter->decide(WorldBuilder({0, 0, 0.6}).ball({0.5, 0}).teammate("r2", mate).build()), 1,
+        0, 0);
+  }
+}
+
 TEST_F(ArbiterTest, LearntBehaviorControllerIsAOneMemberParallelSet) {
   std::string solo_text =
       "controller: learnt_behavior\n"

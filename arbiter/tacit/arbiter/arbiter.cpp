@@ -132,6 +132,7 @@ void Arbiter::reset() {
   std::fill(state_.begin(), state_.end(), LayerState{});
   previous_forward_ = 0;
   previous_strafe_ = 0;
+  avoid_state_ = {};
 }
 
 void Arbiter::update_state(const ConditionContext& context) const noexcept {
@@ -215,7 +216,7 @@ Decision Arbiter::decide(const world_model::WorldModel& world) const noexcept {
     if (out.contributes) chosen = out.decision;
   }
   Decision d = chosen ? *chosen : blend(world, context);
-  if (auto emergency = avoid_collision(world, d, avoid_)) d = *emergency;
+  if (auto emergency = avoid_collision(world, d, avoid_, &avoid_state_)) d = *emergency;
   previous_forward_ = d.forward;
   previous_strafe_ = d.strafe;
   return d;

@@ -111,6 +111,7 @@ class Arbiter final : public Controller {
   mutable std::vector<LayerState> state_;  // one per layer
   mutable double previous_forward_ = 0;
   mutable double previous_strafe_ = 0;
+  mutable AvoidCollisionState avoid_state_;
 };
 
 }  // namespace tacit::arbiter

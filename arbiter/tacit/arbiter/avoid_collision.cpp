@@ -6,34 +6,53 @@
 namespace tacit::arbiter {
 
 AvoidCollisionParams AvoidCollisionParams::from_config(const ConfigNode& node) {
-  node.expect_only({"enabled", "trigger_distance_m", "cone_rad", "ball_reach_m", "pass_aligned_rad",
-                    "turn_gain"});
+  node.expect_only({"enabled", "trigger_distance_m", "cone_rad", "ball_reach_m", "ball_cone_rad",
+                    "pass_aligned_rad", "turn_gain", "commit_to_pass"});
   AvoidCollisionParams p;
   p.enabled = node.get_or<bool>("enabled", p.enabled);
   p.trigger_distance_m = node.number_or("trigger_distance_m", p.trigger_distance_m, 0.0, 2.0);
   p.cone_rad = node.number_or("cone_rad", p.cone_rad, 0.0, kPi);
   p.ball_reach_m = node.number_or("ball_reach_m", p.ball_reach_m, 0.0, 0.5);
+  p.ball_cone_rad = node.number_or("ball_cone_rad", p.cone_rad, 0.0, kPi);
   p.pass_aligned_rad = node.number_or("pass_aligned_rad", p.pass_aligned_rad, 0.0, kPi);
   p.turn_gain = node.number_or("turn_gain", p.turn_gain, 0.0, 20.0);
+  p.commit_to_pass = node.get_or<bool>("commit_to_pass", p.commit_to_pass);
   return p;
 }
 
 std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
                                         const Decision& proposed,
-                                        const AvoidCollisionParams& params) {
+                                        const AvoidCollisionParams& params,
+                                        AvoidCollisionState* state) {
   if (!params.enabled) return std::nullopt;
+  const Pose2& me = world.self_pose();
+  const world_model::Teammate* mate = world.holding_ball() ? world.nearest_teammate() : nullptr;
+  auto turn_to_pass = [&] {
+    Decision d;
+    const Polar to_mate = polar_from(me, mate->pose.position());
+    d.turn = std::clamp(params.turn_gain * to_mate.bearing, -1.0, 1.0);
+    const bool aligned = std::abs(to_mate.bearing) < params.pass_aligned_rad;
+    if (aligned) d.action = Action::kPass;
+    if (state) state->passing = params.commit_to_pass && !aligned;
+    d.explain({"avoid_collision", "nearest_teammate", 1.0, -1, to_mate.range});
+    return d;
+  };
+  if (state && state->passing) {
+    if (mate) return turn_to_pass();  // committed: finish the pass
+    state->passing = false;           // the ball (or the teammate) is gone
+  }
   const double speed = std::hypot(proposed.forward, proposed.strafe);
   if (speed < 0.05) return std::nullopt;  // not moving: nothing to run into
-  const Pose2& me = world.self_pose();
   const double heading = std::atan2(proposed.strafe, proposed.forward);  // robot frame
   bool imminent = false;
   // Holding the ball, the robot's front is the ball's: it meets a robot in its way sooner.
   const double trigger =
       params.trigger_distance_m + (world.holding_ball() ? params.ball_reach_m : 0.0);
+  const double cone = world.holding_ball() ? params.ball_cone_rad : params.cone_rad;
   double nearest_range = trigger, nearest_bearing = 0;
   auto check = [&](Vec2 other) {
     const Polar p = polar_from(me, other);
-    if (p.range < trigger && std::abs(wrap_angle(p.bearing - heading)) < params.cone_rad) {
+    if (p.range < trigger && std::abs(wrap_angle(p.bearing - heading)) < cone) {
       imminent = true;
       if (p.range <= nearest_range) nearest_range = p.range, nearest_bearing = p.bearing;
     }
@@ -42,17 +61,9 @@ std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
   for (const auto& o : world.opponents()) check(o.position);
   if (!imminent) return std::nullopt;
 
+  if (mate) return turn_to_pass();
   Decision d;
   d.turn = proposed.turn;  // stop walking; turning on the spot is safe
-  if (world.holding_ball()) {
-    if (const auto* mate = world.nearest_teammate()) {
-      const Polar to_mate = polar_from(me, mate->pose.position());
-      d.turn = std::clamp(params.turn_gain * to_mate.bearing, -1.0, 1.0);
-      if (std::abs(to_mate.bearing) < params.pass_aligned_rad) d.action = Action::kPass;
-      d.explain({"avoid_collision", "nearest_teammate", 1.0, -1, to_mate.range});
-      return d;
-    }
-  }
   // No closer: keep only the part of the motion that does not approach the robot in the
   // way, so the robot slides past it instead of standing in front of it for ever.
   const double ux = std::cos(nearest_bearing), uy = std::sin(nearest_bearing);

@@ -21,14 +21,28 @@ struct AvoidCollisionParams {
   // Holding the ball, a robot in the way is looked for this much further out (the ball sits
   // ahead of the nose, and turning to pass takes time); 0: as without the ball.
   double ball_reach_m = 0.0;
+  // Holding the ball, the half-angle watched around the direction of motion (default: cone_rad).
+  // Wider, a defender closing in from the side is met too (it pins a holder on the sideline).
+  double ball_cone_rad = 0.8;
   double pass_aligned_rad = 0.15;  // pass once the teammate is this well ahead
   double turn_gain = 1.5;
+  // Once turning to pass, keep turning until the pass is made or the ball is lost (true), or
+  // only while the collision is still imminent (false: the turn itself can take the robot in
+  // the way out of the cone, and the holder turns back and forth).
+  bool commit_to_pass = false;
   static AvoidCollisionParams from_config(const ConfigNode& node);
 };
 
-// The override for `proposed`, or nothing when no collision is imminent.
+// What avoid collision carries from one control period to the next (one per robot).
+struct AvoidCollisionState {
+  bool passing = false;  // turning to pass (commit_to_pass)
+};
+
+// The override for `proposed`, or nothing when no collision is imminent. `state` (optional)
+// carries the commitment to a pass between periods.
 std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
                                         const Decision& proposed,
-                                        const AvoidCollisionParams& params);
+                                        const AvoidCollisionParams& params,
+                                        AvoidCollisionState* state = nullptr);
 
 }  // namespace tacit::arbiter
