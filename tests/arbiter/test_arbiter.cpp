@@ -433,6 +433,32 @@ TEST_F(ArbiterTest, CommittedToAPassTheHolderTurnsOnUntilItPasses) {
   }
 }
 
+TEST_F(ArbiterTest, HoldingTheBallTheHolderPassesBackNoFurtherThanPassMaxBehind) {
+  // An opponent 0.25 m ahead; the teammate 0.5 m behind (towards the own goal) and to the left.
+  const auto world = [](double mate_x) {
+    return WorldBuilder({0.2, 0, 0})
+        .holding_ball()
+        .ball({0.4, 0})
+        .opponent({0.45, 0})
+        .teammate("r2", {mate_x, 0.4, 0})
+        .build();
+  };
+  const auto any =
+      make("  - parallel: [{behavior: get_ball}]\n", "avoid_collision: {enabled: true}\n");
+  const auto forward = make("  - parallel: [{behavior: get_ball}]\n",
+                            "avoid_collision: {enabled: true, pass_max_behind_m: 0.1}\n");
+  EXPECT_EQ(any->decide(world(-0.3)).activations[0].bound_object, "nearest_teammate");
+  // The teammate too far back: no pass, the robot stops walking into the opponent.
+  const Decision back = forward->decide(world(-0.3));
+  ASSERT_EQ(back.activation_count, 1u);
+  EXPECT_EQ(back.activations[0].name, "avoid_collision");
+  EXPECT_EQ(back.activations[0].bound_object, "nearest_robot");
+  expect_command(back, 0, 0, 0);
+  // Level with the holder, or up the field: it passes.
+  EXPECT_EQ(forward->decide(world(0.15)).activations[0].bound_object, "nearest_teammate");
+  EXPECT_EQ(forward->decide(world(0.8)).activations[0].bound_object, "nearest_teammate");
+}
+
 TEST_F(ArbiterTest, LearntBehaviorControllerIsAOneMemberParallelSet) {
   std::string solo_text =
       "controller: learnt_behavior\n"

@@ -7,7 +7,7 @@ namespace tacit::arbiter {
 
 AvoidCollisionParams AvoidCollisionParams::from_config(const ConfigNode& node) {
   node.expect_only({"enabled", "trigger_distance_m", "cone_rad", "ball_reach_m", "ball_cone_rad",
-                    "pass_aligned_rad", "turn_gain", "commit_to_pass"});
+                    "pass_aligned_rad", "pass_max_behind_m", "turn_gain", "commit_to_pass"});
   AvoidCollisionParams p;
   p.enabled = node.get_or<bool>("enabled", p.enabled);
   p.trigger_distance_m = node.number_or("trigger_distance_m", p.trigger_distance_m, 0.0, 2.0);
@@ -15,6 +15,7 @@ AvoidCollisionParams AvoidCollisionParams::from_config(const ConfigNode& node) {
   p.ball_reach_m = node.number_or("ball_reach_m", p.ball_reach_m, 0.0, 0.5);
   p.ball_cone_rad = node.number_or("ball_cone_rad", p.cone_rad, 0.0, kPi);
   p.pass_aligned_rad = node.number_or("pass_aligned_rad", p.pass_aligned_rad, 0.0, kPi);
+  p.pass_max_behind_m = node.number_or("pass_max_behind_m", p.pass_max_behind_m, 0.0, 10.0);
   p.turn_gain = node.number_or("turn_gain", p.turn_gain, 0.0, 20.0);
   p.commit_to_pass = node.get_or<bool>("commit_to_pass", p.commit_to_pass);
   return p;
@@ -27,6 +28,11 @@ std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
   if (!params.enabled) return std::nullopt;
   const Pose2& me = world.self_pose();
   const world_model::Teammate* mate = world.holding_ball() ? world.nearest_teammate() : nullptr;
+  if (mate) {
+    const Vec2 goal = world.field().enemy_goal(world.team());
+    const double ahead = std::copysign(1.0, goal.x) * (mate->pose.x - me.x);
+    if (ahead < -params.pass_max_behind_m) mate = nullptr;  // no pass back: slide past instead
+  }
   auto turn_to_pass = [&] {
     Decision d;
     const Polar to_mate = polar_from(me, mate->pose.position());
@@ -45,20 +51,23 @@ std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
   if (speed < 0.05) return std::nullopt;  // not moving: nothing to run into
   const double heading = std::atan2(proposed.strafe, proposed.forward);  // robot frame
   bool imminent = false;
-  // Holding the ball, the robot's front is the ball's: it meets a robot in its way sooner.
-  const double trigger =
-      params.trigger_distance_m + (world.holding_ball() ? params.ball_reach_m : 0.0);
-  const double cone = world.holding_ball() ? params.ball_cone_rad : params.cone_rad;
-  double nearest_range = trigger, nearest_bearing = 0;
-  auto check = [&](Vec2 other) {
+  // Holding the ball, the robot's front is the ball's: it meets an opponent in its way sooner,
+  // and one closing in from the side can pin it (a teammate takes nothing).
+  const bool holding = world.holding_ball();
+  const double opponent_trigger = params.trigger_distance_m + (holding ? params.ball_reach_m : 0.0);
+  const double opponent_cone = holding ? params.ball_cone_rad : params.cone_rad;
+  double nearest_range = std::max(opponent_trigger, params.trigger_distance_m), nearest_bearing = 0;
+  auto check = [&](Vec2 other, double trigger, double cone) {
     const Polar p = polar_from(me, other);
     if (p.range < trigger && std::abs(wrap_angle(p.bearing - heading)) < cone) {
       imminent = true;
       if (p.range <= nearest_range) nearest_range = p.range, nearest_bearing = p.bearing;
     }
   };
-  for (const auto& t : world.teammates()) check(t.pose.position());
-  for (const auto& o : world.opponents()) check(o.position);
+  for (const auto& t : world.teammates()) {
+    check(t.pose.position(), params.trigger_distance_m, params.cone_rad);
+  }
+  for (const auto& o : world.opponents()) check(o.position, opponent_trigger, opponent_cone);
   if (!imminent) return std::nullopt;
 
   if (mate) return turn_to_pass();

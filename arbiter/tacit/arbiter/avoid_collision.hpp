@@ -18,13 +18,19 @@ struct AvoidCollisionParams {
   bool enabled = true;
   double trigger_distance_m = 0.32;  // centre to centre: ERS-7 bodies almost touching
   double cone_rad = 0.8;             // half-angle around the direction of motion
-  // Holding the ball, a robot in the way is looked for this much further out (the ball sits
-  // ahead of the nose, and turning to pass takes time); 0: as without the ball.
+  // Holding the ball, an opponent in the way is looked for this much further out (the ball
+  // sits ahead of the nose, and turning to pass takes time); 0: as without the ball. Teammates
+  // are always watched as without the ball.
   double ball_reach_m = 0.0;
-  // Holding the ball, the half-angle watched around the direction of motion (default: cone_rad).
-  // Wider, a defender closing in from the side is met too (it pins a holder on the sideline).
+  // Holding the ball, the half-angle watched for opponents around the direction of motion
+  // (default: cone_rad). Wider, a defender closing in from the side is met too (it pins a
+  // holder on the sideline).
   double ball_cone_rad = 0.8;
   double pass_aligned_rad = 0.15;  // pass once the teammate is this well ahead
+  // Pass only to a teammate at most this far behind the holder towards the enemy goal (a pass
+  // back to a teammate still coming up rolls into the own half); otherwise slide past as
+  // without a teammate. Large (the default): any teammate.
+  double pass_max_behind_m = 10.0;
   double turn_gain = 1.5;
   // Once turning to pass, keep turning until the pass is made or the ball is lost (true), or
   // only while the collision is still imminent (false: the turn itself can take the robot in
