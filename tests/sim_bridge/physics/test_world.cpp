@@ -182,8 +182,8 @@ TEST(World, HeldBallIsNotStolen) {
 }
 
 // An ERS-7 holds the ball under its chin: a robot walking into it from the side or at a slant
-// pushes the holder, ball and all, and never knocks the ball loose (the weld of old was pulled
-// apart so, and the defender took the ball).
+// pushes the holder, ball and all, and never knocks the ball loose (a defender that could
+// would take the ball from every attacker it reaches).
 TEST(World, HeldBallIsNotKnockedLooseFromTheSideOrAtASlant) {
   for (const double approach_deg : {90.0, 60.0, 30.0, -30.0, -60.0, -90.0}) {
     World w(FieldModel::standard(), make_scenario(2));

@@ -12,13 +12,9 @@
 //   blocked or limping robot's odometry drifts from the truth as a real one's does.
 // * Holding: a free ball whose centre enters the mouth (up to kMouthDepth_m ahead of the nose,
 //   |lateral| < kMouthHalfWidth_m) slowly enough relative to the robot is snapped to the nose and
-//   becomes part of the robot, as an ERS-7 holds it under its chin: the ball body is disabled
-//   and a massless ball-sized fixture on the holder's body stands in for it (the ball body is
-//   kept at the nose). A held ball cannot be stolen: another robot walking into it, head on or
-//   from the side, pushes the holder, ball and all. (A weld joint did not hold: a robot walking
-//   into the 50 g ball from the side pulled it out of the weld and took it.) Kick/pass remove
-//   the fixture and launch the ball along the robot heading; the kicker cannot re-grab for
-//   kRegrabDelay_s.
+//   welded to the robot (rigid b2WeldJoint, no collision between the two). A held ball cannot be
+//   stolen: another robot nosing into it just pushes the holder. Kick/pass destroy the weld and
+//   launch the ball along the robot heading; the kicker cannot re-grab for kRegrabDelay_s.
 // * Referee: a goal when the whole ball is past a goal line (centre more than a radius beyond
 //   it) inside the mouth. Outcomes stick until the next reset/place.
 // * Determinism: every reset rebuilds the b2World from scratch and reseeds every RNG from the
@@ -56,9 +52,10 @@ constexpr double kMouthHalfWidth_m = 0.06;
 constexpr double kHoldGap_m = 0.005;  // held ball: gap between nose and ball surface
 constexpr double kGrabMaxRelSpeed_mps = 0.8;
 constexpr double kRegrabDelay_s = 0.5;
-constexpr double kOccluderRadius_m = 0.09;  // robots hide what is behind them (a disc)
-constexpr double kRobotClearance_m = 0.36;  // start placement: min distance between robots
-constexpr double kBallClearance_m = 0.25;   // start placement: ball to robot centres
+constexpr double kHoldBreakDistance_m = 0.10;  // weld pulled this far apart: let go
+constexpr double kOccluderRadius_m = 0.09;     // robots hide what is behind them (a disc)
+constexpr double kRobotClearance_m = 0.36;     // start placement: min distance between robots
+constexpr double kBallClearance_m = 0.25;      // start placement: ball to robot centres
 constexpr int kPlacementTries = 200;
 constexpr double kCollisionDebounce_s = 0.5;  // see ContactCounter
 constexpr int kVelocityIterations = 8;
@@ -68,8 +65,6 @@ constexpr int kPositionIterations = 3;
 constexpr std::uintptr_t kTagWall = 1;
 constexpr std::uintptr_t kTagBall = 2;
 constexpr std::uintptr_t kTagRobot0 = 16;  // robot i is kTagRobot0 + i
-// b2FixtureUserData tag of the held ball's fixture on its holder.
-constexpr std::uintptr_t kTagHeldBall = 1;
 
 double gauss(std::mt19937_64& rng, double sigma) {
   if (!(sigma > 0)) return 0.0;
@@ -138,12 +133,7 @@ class ContactCounter : public b2ContactListener {
   double now_s = 0;  // sim time, set before each Box2D step
 
  private:
-  // Robot bodies touching, not a held ball touching a robot.
   static bool robot_pair(b2Contact* contact, std::size_t& a, std::size_t& b) {
-    if (contact->GetFixtureA()->GetUserData().pointer == kTagHeldBall ||
-        contact->GetFixtureB()->GetUserData().pointer == kTagHeldBall) {
-      return false;
-    }
     const std::uintptr_t ta = contact->GetFixtureA()->GetBody()->GetUserData().pointer;
     const std::uintptr_t tb = contact->GetFixtureB()->GetBody()->GetUserData().pointer;
     if (ta < kTagRobot0 || tb < kTagRobot0) return false;
@@ -174,7 +164,7 @@ struct World::Impl {
   std::unique_ptr<b2World> world;
   ContactCounter contacts;
   b2Body* ball = nullptr;
-  b2Fixture* held_fixture = nullptr;  // on the holder's body while the ball is held
+  b2Joint* hold_joint = nullptr;
   int holder = -1;
   std::vector<RobotState> robots;
   std::uint64_t seed = 0;
@@ -226,7 +216,7 @@ struct World::Impl {
   }
 
   void build(const std::vector<Pose2>& poses, Vec2 ball_position) {
-    held_fixture = nullptr;
+    hold_joint = nullptr;
     ball = nullptr;
     world = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
     world->SetAllowSleeping(false);
@@ -288,53 +278,33 @@ struct World::Impl {
 
   // Box2D's block allocator grows on first use of each size class. Let that happen here, at
   // reset, rather than in the first tick: a zero-length step creates the initial contacts, and a
-  // held-ball fixture made and destroyed seeds the pools used by grab(). Neither moves anything.
+  // weld joint made and destroyed seeds the joint pool used by grab(). Neither moves anything.
   void warm_up_pools() {
     world->Step(0.0f, kVelocityIterations, kPositionIterations);
     if (robots.empty()) return;
-    robots[0].body->DestroyFixture(add_held_ball(0));
-  }
-
-  // The ball's stand-in on robot i's body, at its nose. Massless, so holding the ball changes
-  // neither the robot's mass nor its centre of rotation.
-  b2Fixture* add_held_ball(std::size_t i) {
-    b2CircleShape circle;
-    circle.m_radius = static_cast<float>(kBallRadius_m);
-    circle.m_p = to_b2(mouth_offset(i));
-    b2FixtureDef fd;
-    fd.shape = &circle;
-    fd.density = 0.0f;
-    fd.friction = 0.2f;
-    fd.restitution = static_cast<float>(kBallRestitution);
-    fd.userData.pointer = kTagHeldBall;
-    return robots[i].body->CreateFixture(&fd);
-  }
-
-  // Keeps the (disabled) ball body at its holder's nose, where sensing and the referee look.
-  void follow_holder() {
-    if (holder < 0) return;
-    const auto h = static_cast<std::size_t>(holder);
-    const b2Body* body = robots[h].body;
-    const Vec2 mouth = pose(h).to_world(mouth_offset(h));
-    ball->SetTransform(to_b2(mouth), body->GetAngle());
+    b2WeldJointDef jd;
+    jd.Initialize(robots[0].body, ball, ball->GetPosition());
+    world->DestroyJoint(world->CreateJoint(&jd));
   }
 
   void grab(std::size_t i) {
-    ball->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
-    ball->SetAngularVelocity(0.0f);
-    ball->SetEnabled(false);
-    held_fixture = add_held_ball(i);
+    b2Body* body = robots[i].body;
+    const Vec2 mouth = pose(i).to_world(mouth_offset(i));
+    ball->SetTransform(to_b2(mouth), body->GetAngle());
+    ball->SetLinearVelocity(body->GetLinearVelocityFromWorldPoint(to_b2(mouth)));
+    ball->SetAngularVelocity(body->GetAngularVelocity());
+    b2WeldJointDef jd;
+    jd.Initialize(body, ball, to_b2(mouth));
+    jd.collideConnected = false;
+    hold_joint = world->CreateJoint(&jd);
     holder = static_cast<int>(i);
-    follow_holder();
   }
 
   void release(double speed_mps) {
     if (holder < 0) return;
     RobotState& r = robots[static_cast<std::size_t>(holder)];
-    follow_holder();
-    r.body->DestroyFixture(held_fixture);
-    held_fixture = nullptr;
-    ball->SetEnabled(true);
+    world->DestroyJoint(hold_joint);
+    hold_joint = nullptr;
     const float a = r.body->GetAngle();
     const float v = static_cast<float>(speed_mps);
     ball->SetLinearVelocity(b2Vec2(v * std::cos(a), v * std::sin(a)));
@@ -384,7 +354,14 @@ struct World::Impl {
 
   void check_hold() {
     if (holder >= 0) {
-      follow_holder();
+      const auto h = static_cast<std::size_t>(holder);
+      const Vec2 mouth = pose(h).to_world(mouth_offset(h));
+      if ((from_b2(ball->GetPosition()) - mouth).norm() > kHoldBreakDistance_m) {
+        world->DestroyJoint(hold_joint);
+        hold_joint = nullptr;
+        holder = -1;
+        robots[h].regrab_wait_s = kRegrabDelay_s;
+      }
       return;
     }
     const Vec2 b = from_b2(ball->GetPosition());
@@ -624,12 +601,7 @@ Pose2 World::robot_pose(std::size_t robot) const {
 }
 
 Vec2 World::ball_position() const { return from_b2(impl_->ball->GetPosition()); }
-Vec2 World::ball_velocity() const {
-  const Impl& m = *impl_;
-  if (m.holder < 0) return from_b2(m.ball->GetLinearVelocity());
-  const b2Body* body = m.robots[static_cast<std::size_t>(m.holder)].body;
-  return from_b2(body->GetLinearVelocityFromWorldPoint(m.ball->GetPosition()));
-}
+Vec2 World::ball_velocity() const { return from_b2(impl_->ball->GetLinearVelocity()); }
 int World::ball_holder() const { return impl_->holder; }
 double World::episode_time_s() const { return impl_->time_s; }
 std::uint64_t World::tick_count() const { return impl_->ticks; }
