@@ -459,6 +459,42 @@ TEST_F(ArbiterTest, HoldingTheBallTheHolderPassesBackNoFurtherThanPassMaxBehind)
   EXPECT_EQ(forward->decide(world(0.8)).activations[0].bound_object, "nearest_teammate");
 }
 
+TEST_F(ArbiterTest, HoldingTheBallTheHolderDoesNotPassThroughAnOpponent) {
+  const auto world = [](Pose2 mate, Pose2 self = {0, 0, 0}) {
+    return WorldBuilder(self)
+        .holding_ball()
+        .ball({0.2, 0})
+        .opponent({0.25, 0})
+        .teammate("r2", mate)
+        .build();
+  };
+  const auto blind =
+      make("  - parallel: [{behavior: get_ball}]\n", "avoid_collision: {enabled: true}\n");
+  const auto careful =
+      make("  - parallel: [{behavior: get_ball}]\n",
+           "avoid_collision: {enabled: true, pass_lane_m: 0.2, commit_to_pass: true}\n");
+  // The teammate beyond the opponent: the plain holder passes into it, the careful one slides.
+  const Decision into = blind->decide(world({0.8, 0.1, 0}));
+  EXPECT_EQ(into.action, Action::kPass);
+  const Decision slide = careful->decide(world({0.8, 0.1, 0}));
+  EXPECT_EQ(slide.action, Action::kNone);
+  EXPECT_EQ(slide.activations[0].bound_object, "nearest_robot");
+  // Off to the left, the lane is clear: turn to pass.
+  EXPECT_EQ(careful->decide(world({0, 0.8, 0})).activations[0].bound_object, "nearest_teammate");
+  // Committed and facing the teammate, it holds the pass while the opponent is in the lane.
+  const Decision held = careful->decide(world({0, 0.8, 0}, {0, 0, 1.5}));
+  EXPECT_EQ(held.action, Action::kPass);  // the opponent at (0.25, 0) is off the lane
+  careful->decide(world({0, 0.8, 0}));
+  const Decision wait = careful->decide(WorldBuilder({0, 0, 1.5})
+                                            .holding_ball()
+                                            .ball({0, 0.2})
+                                            .opponent({0.05, 0.4})
+                                            .teammate("r2", {0, 0.8, 0})
+                                            .build());
+  EXPECT_EQ(wait.action, Action::kNone);
+  EXPECT_EQ(wait.activations[0].bound_object, "nearest_teammate");
+}
+
 TEST_F(ArbiterTest, LearntBehaviorControllerIsAOneMemberParallelSet) {
   std::string solo_text =
       "controller: learnt_behavior\n"

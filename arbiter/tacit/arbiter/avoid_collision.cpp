@@ -7,7 +7,8 @@ namespace tacit::arbiter {
 
 AvoidCollisionParams AvoidCollisionParams::from_config(const ConfigNode& node) {
   node.expect_only({"enabled", "trigger_distance_m", "cone_rad", "ball_reach_m", "ball_cone_rad",
-                    "pass_aligned_rad", "pass_max_behind_m", "turn_gain", "commit_to_pass"});
+                    "pass_aligned_rad", "pass_max_behind_m", "pass_lane_m", "turn_gain",
+                    "commit_to_pass"});
   AvoidCollisionParams p;
   p.enabled = node.get_or<bool>("enabled", p.enabled);
   p.trigger_distance_m = node.number_or("trigger_distance_m", p.trigger_distance_m, 0.0, 2.0);
@@ -16,6 +17,7 @@ AvoidCollisionParams AvoidCollisionParams::from_config(const ConfigNode& node) {
   p.ball_cone_rad = node.number_or("ball_cone_rad", p.cone_rad, 0.0, kPi);
   p.pass_aligned_rad = node.number_or("pass_aligned_rad", p.pass_aligned_rad, 0.0, kPi);
   p.pass_max_behind_m = node.number_or("pass_max_behind_m", p.pass_max_behind_m, 0.0, 10.0);
+  p.pass_lane_m = node.number_or("pass_lane_m", p.pass_lane_m, 0.0, 1.0);
   p.turn_gain = node.number_or("turn_gain", p.turn_gain, 0.0, 20.0);
   p.commit_to_pass = node.get_or<bool>("commit_to_pass", p.commit_to_pass);
   return p;
@@ -33,13 +35,28 @@ std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
     const double ahead = std::copysign(1.0, goal.x) * (mate->pose.x - me.x);
     if (ahead < -params.pass_max_behind_m) mate = nullptr;  // no pass back: slide past instead
   }
+  // Is an opponent in the way of a pass to the teammate (ahead of the holder, near the line)?
+  auto lane_blocked = [&] {
+    if (!(params.pass_lane_m > 0)) return false;
+    const Vec2 from = me.position(), d = mate->pose.position() - from;
+    const double len2 = d.x * d.x + d.y * d.y;
+    for (const auto& o : world.opponents()) {
+      const Vec2 rel = o.position - from;
+      const double along = rel.x * d.x + rel.y * d.y;
+      if (along < 0) continue;  // behind the holder
+      const double t = len2 > 0 ? std::min(1.0, along / len2) : 0.0;
+      if ((o.position - (from + t * d)).norm() < params.pass_lane_m) return true;
+    }
+    return false;
+  };
   auto turn_to_pass = [&] {
     Decision d;
     const Polar to_mate = polar_from(me, mate->pose.position());
     d.turn = std::clamp(params.turn_gain * to_mate.bearing, -1.0, 1.0);
     const bool aligned = std::abs(to_mate.bearing) < params.pass_aligned_rad;
-    if (aligned) d.action = Action::kPass;
-    if (state) state->passing = params.commit_to_pass && !aligned;
+    const bool pass = aligned && !lane_blocked();
+    if (pass) d.action = Action::kPass;
+    if (state) state->passing = params.commit_to_pass && !pass;
     d.explain({"avoid_collision", "nearest_teammate", 1.0, -1, to_mate.range});
     return d;
   };
@@ -70,7 +87,7 @@ std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
   for (const auto& o : world.opponents()) check(o.position, opponent_trigger, opponent_cone);
   if (!imminent) return std::nullopt;
 
-  if (mate) return turn_to_pass();
+  if (mate && !lane_blocked()) return turn_to_pass();
   Decision d;
   d.turn = proposed.turn;  // stop walking; turning on the spot is safe
   // No closer: keep only the part of the motion that does not approach the robot in the

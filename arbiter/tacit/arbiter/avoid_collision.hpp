@@ -31,6 +31,10 @@ struct AvoidCollisionParams {
   // back to a teammate still coming up rolls into the own half); otherwise slide past as
   // without a teammate. Large (the default): any teammate.
   double pass_max_behind_m = 10.0;
+  // Pass only while no opponent is nearer than this to the line from the holder to the
+  // teammate (it would take the ball, and a defender holding the ball is never robbed); a
+  // holder not yet turning to pass slides past instead. 0 (the default): never blocked.
+  double pass_lane_m = 0.0;
   double turn_gain = 1.5;
   // Once turning to pass, keep turning until the pass is made or the ball is lost (true), or
   // only while the collision is still imminent (false: the turn itself can take the robot in
