@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "arbiter_fixtures.hpp"
 #include "tacit/arbiter/conditions.hpp"
@@ -74,6 +75,39 @@ TEST(Conditions, EnemyHasBallWhenAnOpponentIsAtTheBallAndNoneOfUsHoldsIt) {
   EXPECT_FALSE(eval(
       "enemy_has_ball",
       WorldBuilder().ball({0.5, 0}).opponent({0.6, 0}).teammate("r2", {0.4, 0, 0}, true).build()));
+}
+
+// The world model's ball velocity comes from the robot's own successive sightings; ball_coming
+// holds while the ball rolls at the robot.
+TEST(Conditions, BallComingWhenTheBallRollsAtTheRobot) {
+  const Pose2 me{0, 0, 0};
+  auto rolling = [&](Vec2 first, Vec2 second, double dt, bool holding = false) {
+    world_model::WorldModel w("r1", Team::kBlue, FieldModel::standard(), {});
+    auto seen = [&](Vec2 at) {
+      const Polar p = polar_from(me, at);
+      return std::vector<world_model::ObjectSighting>{{true, Team::kBlue, p.bearing, p.range}};
+    };
+    w.update_self(10.0, me, 0.01, false, seen(first));
+    w.expire(10.0);
+    w.update_self(10.0 + dt, me, 0.01, holding, seen(second));
+    w.expire(10.0 + dt);
+    return w;
+  };
+  // 0.8 m ahead, rolling back at 1 m/s (smoothed from rest: 0.5 m/s estimated).
+  const auto at_me = rolling({0.9, 0.05}, {0.8, 0.05}, 0.1);
+  EXPECT_NEAR(at_me.ball()->velocity.x, -0.5, 1e-6);
+  EXPECT_TRUE(eval("ball_coming", at_me));
+  EXPECT_TRUE(eval("ball_coming(0.4)", at_me));
+  EXPECT_FALSE(eval("ball_coming(0.6)", at_me));
+  EXPECT_FALSE(eval("ball_coming", rolling({0.8, 0}, {0.9, 0}, 0.1)));      // rolling away
+  EXPECT_FALSE(eval("ball_coming", rolling({0.8, 0.5}, {0.7, 0.5}, 0.1)));  // passes 0.5 m off
+  EXPECT_FALSE(eval("ball_coming", rolling({0.82, 0}, {0.8, 0}, 0.1)));     // 0.1 m/s: rolling out
+  EXPECT_FALSE(
+      eval("ball_coming", rolling({0.9, 0.05}, {0.8, 0.05}, 1.0)));  // sightings too far apart
+  EXPECT_FALSE(eval("ball_coming", rolling({0.9, 0}, {0.8, 0}, 0.1, true)));  // now held
+  EXPECT_EQ(rolling({0.9, 0}, {0.8, 0}, 0.1, true).ball()->velocity.norm(), 0.0);
+  EXPECT_NE(std::string(parse_error("ball_coming(0)").what()).find("(0, 5] m/s"),
+            std::string::npos);
 }
 
 TEST(Conditions, ObstacleAheadLooksAlongTheMovingDirection) {

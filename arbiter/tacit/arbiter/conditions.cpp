@@ -14,11 +14,15 @@ namespace {
 constexpr double kMaxDistanceM = 5.0;  // the field is 2 x 1.5 m: more is a unit slip
 constexpr double kDefaultHalfAngleRad = 0.5;
 constexpr double kDefaultEnemyBallRadiusM = 0.25;
-constexpr double kMinTranslation = 0.05;  // |(forward, strafe)| below this is not moving
+constexpr double kDefaultBallComingSpeedMps = 0.3;
+constexpr double kMaxSpeedMps = 5.0;
+constexpr double kBallComingLateralM = 0.35;  // the ball's line passes this near the robot
+constexpr double kMinTranslation = 0.05;      // |(forward, strafe)| below this is not moving
 
 enum class Signature {
   kNone,              // name
   kOptionalDistance,  // name or name(d)
+  kOptionalSpeed,     // name or name(v)
   kDistance,          // name(d)
   kDistanceAngle,     // name(d) or name(d, half_angle)
   kObjectDistance,    // name(object, d)
@@ -30,7 +34,7 @@ struct AtomSpec {
   Signature signature;
 };
 
-constexpr std::array<AtomSpec, 10> kAtoms{{
+constexpr std::array<AtomSpec, 11> kAtoms{{
     {"true", ConditionAtom::kTrue, Signature::kNone},
     {"false", ConditionAtom::kFalse, Signature::kNone},
     {"has_ball", ConditionAtom::kHasBall, Signature::kNone},
@@ -38,6 +42,7 @@ constexpr std::array<AtomSpec, 10> kAtoms{{
     {"teammate_has_ball", ConditionAtom::kTeammateHasBall, Signature::kNone},
     {"enemy_has_ball", ConditionAtom::kEnemyHasBall, Signature::kOptionalDistance},
     {"ball_known", ConditionAtom::kBallKnown, Signature::kNone},
+    {"ball_coming", ConditionAtom::kBallComing, Signature::kOptionalSpeed},
     {"obstacle_ahead", ConditionAtom::kObstacleAhead, Signature::kDistanceAngle},
     {"distance_below", ConditionAtom::kDistanceBelow, Signature::kObjectDistance},
     {"goal_within", ConditionAtom::kGoalWithin, Signature::kDistance},
@@ -49,6 +54,8 @@ std::string_view usage(Signature s) {
       return "takes no arguments";
     case Signature::kOptionalDistance:
       return "takes an optional distance in metres";
+    case Signature::kOptionalSpeed:
+      return "takes an optional speed in metres per second";
     case Signature::kDistance:
       return "takes a distance in metres";
     case Signature::kDistanceAngle:
@@ -223,6 +230,19 @@ class Condition::Parser {
         if (args.size() > 1) throw wrong();
         op.distance_m = args.empty() ? kDefaultEnemyBallRadiusM : distance(args[0]);
         break;
+      case Signature::kOptionalSpeed:
+        if (args.size() > 1) throw wrong();
+        op.distance_m = kDefaultBallComingSpeedMps;  // a speed, in the distance slot
+        if (!args.empty()) {
+          const Token& a = args[0];
+          if (a.kind != TokenKind::kNumber) throw wrong();
+          if (!(a.number > 0 && a.number <= kMaxSpeedMps)) {
+            throw ConditionError(a.column, "speed " + std::string(a.text) + " of " +
+                                               std::string(name.text) + " must be in (0, 5] m/s");
+          }
+          op.distance_m = a.number;
+        }
+        break;
       case Signature::kDistance:
         if (args.size() != 1) throw wrong();
         op.distance_m = distance(args[0]);
@@ -378,6 +398,16 @@ bool Condition::evaluate_atom(const Op& op, const ConditionContext& context) noe
     }
     case ConditionAtom::kBallKnown:
       return world.ball().has_value();
+    case ConditionAtom::kBallComing: {
+      if (!world.ball() || world.holding_ball() || world.teammate_has_ball()) return false;
+      const Vec2 v = world.ball()->velocity;
+      const double speed = v.norm();
+      if (speed < op.distance_m) return false;
+      const Vec2 to_me = me.position() - world.ball()->position;
+      const double along = (to_me.x * v.x + to_me.y * v.y) / speed;
+      const double lateral = std::abs(to_me.x * v.y - to_me.y * v.x) / speed;
+      return along > 0 && lateral < kBallComingLateralM;
+    }
     case ConditionAtom::kObstacleAhead: {
       auto ahead = [&](Vec2 other) {
         const Polar p = polar_from(me, other);

@@ -16,6 +16,8 @@
 //   enemy_has_ball[(radius)]     an opponent is within radius (0.25) of the ball while neither
 //                                this robot nor a teammate holds it
 //   ball_known                   the world model has a ball belief
+//   ball_coming[(speed)]         the ball rolls faster than speed (0.3 m/s) towards this robot
+//                                (its line passes within 0.35 m), held by no one of the team
 //   obstacle_ahead(d[, half_angle])
 //                                a robot (teammate or opponent) nearer than d whose bearing is
 //                                within half_angle (0.5) of the moving direction: the
@@ -59,6 +61,7 @@ enum class ConditionAtom : std::uint8_t {
   kTeammateHasBall,
   kEnemyHasBall,
   kBallKnown,
+  kBallComing,
   kObstacleAhead,
   kDistanceBelow,
   kGoalWithin,

@@ -6,14 +6,18 @@
 namespace tacit::world_model {
 
 WorldModelParams WorldModelParams::from_config(const ConfigNode& node) {
-  node.expect_only({"ball_forget_s", "teammate_timeout_s", "opponent_forget_s",
-                    "opponent_merge_m", "own_ball_weight"});
+  node.expect_only({"ball_forget_s", "teammate_timeout_s", "opponent_forget_s", "opponent_merge_m",
+                    "own_ball_weight", "ball_velocity_smoothing", "ball_velocity_max_gap_s"});
   WorldModelParams p;
   p.ball_forget_s = node.number_or("ball_forget_s", p.ball_forget_s, 0.1, 60);
   p.teammate_timeout_s = node.number_or("teammate_timeout_s", p.teammate_timeout_s, 0.05, 60);
   p.opponent_forget_s = node.number_or("opponent_forget_s", p.opponent_forget_s, 0.1, 60);
   p.opponent_merge_m = node.number_or("opponent_merge_m", p.opponent_merge_m, 0.0, 2.0);
   p.own_ball_weight = node.number_or("own_ball_weight", p.own_ball_weight, 0.0, 1.0);
+  p.ball_velocity_smoothing =
+      node.number_or("ball_velocity_smoothing", p.ball_velocity_smoothing, 0.0, 1.0);
+  p.ball_velocity_max_gap_s =
+      node.number_or("ball_velocity_max_gap_s", p.ball_velocity_max_gap_s, 0.0, 5.0);
   return p;
 }
 
@@ -34,7 +38,17 @@ void WorldModel::update_self(double now_s, const Pose2& pose, double position_si
     const Vec2 local{s.range_m * std::cos(s.bearing_rad), s.range_m * std::sin(s.bearing_rad)};
     const Vec2 world = pose.to_world(local);
     if (s.is_ball) {
-      ball_ = BallBelief{world, now_s, true};
+      Vec2 velocity{};
+      if (ball_ && ball_->seen_by_self && !holding_ball) {
+        const double dt = now_s - ball_->stamp_s;
+        if (dt > 0 && dt <= params_.ball_velocity_max_gap_s) {
+          const double a = params_.ball_velocity_smoothing;
+          velocity = (a / dt) * (world - ball_->position) + (1.0 - a) * ball_->velocity;
+        } else if (dt == 0) {
+          velocity = ball_->velocity;  // a second sighting in the same period
+        }
+      }
+      ball_ = BallBelief{world, now_s, true, velocity};
       continue;
     }
     if (s.team == team_) continue;  // teammates are known from their own estimates
@@ -82,12 +96,10 @@ void WorldModel::expire(double now_s) {
     // Held: the ball is at our nose, whatever the camera says.
     ball_ = BallBelief{self_pose_.to_world({0.19, 0.0}), now_s_, true};
   }
-  std::erase_if(teammates_, [&](const Teammate& t) {
-    return now_s_ - t.stamp_s > params_.teammate_timeout_s;
-  });
-  std::erase_if(opponents_, [&](const Opponent& o) {
-    return now_s_ - o.stamp_s > params_.opponent_forget_s;
-  });
+  std::erase_if(teammates_,
+                [&](const Teammate& t) { return now_s_ - t.stamp_s > params_.teammate_timeout_s; });
+  std::erase_if(opponents_,
+                [&](const Opponent& o) { return now_s_ - o.stamp_s > params_.opponent_forget_s; });
 }
 
 bool WorldModel::teammate_has_ball() const {

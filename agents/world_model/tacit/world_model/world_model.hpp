@@ -15,11 +15,15 @@
 namespace tacit::world_model {
 
 struct WorldModelParams {
-  double ball_forget_s = 4.0;        // a ball not seen for this long is unknown
-  double teammate_timeout_s = 1.0;   // a teammate not heard from for this long is gone
-  double opponent_forget_s = 2.0;    // an opponent sighting is dropped after this
-  double opponent_merge_m = 0.25;    // sightings closer than this are the same robot
-  double own_ball_weight = 0.7;      // own sighting vs a teammate's, when both are fresh
+  double ball_forget_s = 4.0;       // a ball not seen for this long is unknown
+  double teammate_timeout_s = 1.0;  // a teammate not heard from for this long is gone
+  double opponent_forget_s = 2.0;   // an opponent sighting is dropped after this
+  double opponent_merge_m = 0.25;   // sightings closer than this are the same robot
+  double own_ball_weight = 0.7;     // own sighting vs a teammate's, when both are fresh
+  // Ball velocity from this robot's successive sightings: each new estimate weighs this much
+  // against the previous, and sightings further apart than the gap start again from rest.
+  double ball_velocity_smoothing = 0.5;
+  double ball_velocity_max_gap_s = 0.35;
   static WorldModelParams from_config(const ConfigNode& node);
 };
 
@@ -47,6 +51,7 @@ struct BallBelief {
   Vec2 position;
   double stamp_s = 0;  // when last seen
   bool seen_by_self = false;
+  Vec2 velocity{};  // m/s, from own sightings; zero when held or not known
 };
 
 class WorldModel {
