@@ -7,6 +7,9 @@
 #include <sys/stat.h>
 
 #include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
 
 #include "domain.hpp"
 #include "process.hpp"
@@ -124,6 +127,52 @@ TEST(Training, AJoystickDrivesTheRobotInTrainingModeAndIsRecorded) {
   EXPECT_EQ(*code, 1) << "a lost joystick is an error exit\n" << read_file(run.dir + "/teleop.log");
   EXPECT_NE(read_file(run.dir + "/teleop.log").find("stopping the robot"), std::string::npos)
       << read_file(run.dir + "/teleop.log");
+}
+
+// `tacit-teleop --play`: the scripted trainer drives its robot in the episodes an eval runs
+// (to measure the trainer itself), never resetting or stopping the sim, and leaves when the
+// sim has finished. Here the get-object trainer, acting on the robot's belief, plays three
+// episodes of eval_get_object with a trainee as r1.
+TEST(Training, APlayingDemonstratorDrivesAnEvalsEpisodesAndNeverEndsThem) {
+  TrainingRun run;
+  std::string scenario = read_file(deploy_dir() + "/scenarios/eval_get_object.yaml");
+  const std::string learnt = "config: agents/learnt_get_object.yaml";
+  const auto at = scenario.find(learnt);
+  ASSERT_NE(at, std::string::npos);
+  scenario.replace(at, learnt.size(), "config: " + deploy_dir() + "/agents/trainee.yaml");
+  const std::string copy = run.dir + "/play_get_object.yaml";
+  std::ofstream(copy) << scenario;
+  const std::string log = run.dir + "/get_object.csv";
+  auto teleop =
+      run.teleop({"--behavior", "get_object", "--play", "--sees", "belief", "--log", log});
+  const std::string out = run.dir + "/eval";
+  ChildProcess eval(
+      {deploy_dir() + "/tacit", "eval", copy, "--episodes", "3", "--seed", "1", "--out", out},
+      run.env(), run.dir + "/eval.log");
+  const auto code = eval.wait_for(180s);
+  ASSERT_TRUE(code) << read_file(run.dir + "/eval.log");
+  ASSERT_EQ(*code, 0) << read_file(run.dir + "/eval.log");
+  // The eval's three episodes, each ended by the eval (the ball reached or the timeout), none
+  // by a reset of the trainer's.
+  std::istringstream csv(read_file(out + "/episodes.csv"));
+  std::string line;
+  std::getline(csv, line);
+  int episodes = 0, reached = 0;
+  while (std::getline(csv, line)) {
+    ++episodes;
+    reached += line.find(",goal,") != std::string::npos;
+  }
+  EXPECT_EQ(episodes, 3) << read_file(out + "/episodes.csv");
+  EXPECT_GE(reached, 1) << read_file(out + "/episodes.csv");
+  // The trainer leaves by itself once the sim has finished, and what it drove is recorded.
+  const auto teleop_code = teleop->wait_for(30s);
+  ASSERT_TRUE(teleop_code) << read_file(run.dir + "/teleop.log");
+  EXPECT_EQ(*teleop_code, 0) << read_file(run.dir + "/teleop.log");
+  const training::TrainingLog read = training::read_training_log(log);
+  EXPECT_GT(read.records.size(), 10u);
+  std::set<std::uint64_t> seen_episodes;
+  for (const auto& r : read.records) seen_episodes.insert(r.episode);
+  EXPECT_LE(seen_episodes.size(), 3u) << "the trainer started episodes of its own";
 }
 
 }  // namespace
