@@ -39,22 +39,22 @@ std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
   auto lane_blocked = [&] {
     if (!(params.pass_lane_m > 0)) return false;
     const Vec2 from = me.position(), d = mate->pose.position() - from;
-    const double len2 = d.x * d.x + d.y * d.y;
+    const double len2 = dot(d, d);
     for (const auto& o : world.opponents()) {
-      const Vec2 rel = o.position - from;
-      const double along = rel.x * d.x + rel.y * d.y;
+      const double along = dot(o.position - from, d);
       if (along < 0) continue;  // behind the holder
       const double t = len2 > 0 ? std::min(1.0, along / len2) : 0.0;
       if ((o.position - (from + t * d)).norm() < params.pass_lane_m) return true;
     }
     return false;
   };
+  const bool lane_clear = mate && !lane_blocked();
   auto turn_to_pass = [&] {
     Decision d;
     const Polar to_mate = polar_from(me, mate->pose.position());
     d.turn = std::clamp(params.turn_gain * to_mate.bearing, -1.0, 1.0);
     const bool aligned = std::abs(to_mate.bearing) < params.pass_aligned_rad;
-    const bool pass = aligned && !lane_blocked();
+    const bool pass = aligned && lane_clear;
     if (pass) d.action = Action::kPass;
     if (state) state->passing = params.commit_to_pass && !pass;
     d.explain({"avoid_collision", "nearest_teammate", 1.0, -1, to_mate.range});
@@ -87,7 +87,7 @@ std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
   for (const auto& o : world.opponents()) check(o.position, opponent_trigger, opponent_cone);
   if (!imminent) return std::nullopt;
 
-  if (mate && !lane_blocked()) return turn_to_pass();
+  if (lane_clear) return turn_to_pass();
   Decision d;
   d.turn = proposed.turn;  // stop walking; turning on the spot is safe
   // No closer: keep only the part of the motion that does not approach the robot in the

@@ -404,8 +404,8 @@ bool Condition::evaluate_atom(const Op& op, const ConditionContext& context) noe
       const double speed = v.norm();
       if (speed < op.distance_m) return false;
       const Vec2 to_me = me.position() - world.ball()->position;
-      const double along = (to_me.x * v.x + to_me.y * v.y) / speed;
-      const double lateral = std::abs(to_me.x * v.y - to_me.y * v.x) / speed;
+      const double along = dot(to_me, v) / speed;
+      const double lateral = std::abs(cross(to_me, v)) / speed;
       return along > 0 && lateral < kBallComingLateralM;
     }
     case ConditionAtom::kObstacleAhead: {

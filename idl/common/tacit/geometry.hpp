@@ -23,6 +23,8 @@ struct Vec2 {
   friend Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
   double norm() const { return std::hypot(x, y); }
   double angle() const { return std::atan2(y, x); }
+  friend double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
+  friend double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }  // z of a x b
 };
 
 struct Pose2 {

@@ -15,6 +15,18 @@ DemonstratorParams quiet() {
   return p;
 }
 
+// A move-in-parallel trainer that reacts at once, its run started at start_s; it leaves the
+// stick alone for settle_s at the run's start.
+Demonstrator parallel_trainer(double settle_s = 0.0, std::uint64_t seed = 1, double start_s = 0.0) {
+  DemonstratorParams p = quiet();
+  p.reaction_delay_s = 0.0;
+  p.parallel_settle_s = settle_s;
+  p.seed = seed;
+  Demonstrator d(Behavior::kMoveInParallel, FieldModel::standard(), p);
+  d.start_run(start_s);
+  return d;
+}
+
 TruthSnapshot parallel_scene(double stamp_s, Pose2 me, Pose2 mate) {
   TruthSnapshot s;
   s.stamp_s = stamp_s;
@@ -47,30 +59,21 @@ TEST(Demonstrator, ReactsToWhatItSawAReactionDelayAgo) {
 
 TEST(Demonstrator, MoveInParallelKeepsToTheSideItIsOn) {
   for (double run_seed : {1.0, 2.0, 3.0, 4.0}) {
-    DemonstratorParams p = quiet();
-    p.reaction_delay_s = 0.0;
-    p.parallel_settle_s = 0.0;
-    p.seed = static_cast<std::uint64_t>(run_seed);
-    Demonstrator d(Behavior::kMoveInParallel, FieldModel::standard(), p);
-    d.start_run(0.0);
+    const auto seed = static_cast<std::uint64_t>(run_seed);
+    Demonstrator d = parallel_trainer(0.0, seed);
     // Level with the teammate, 0.3 m to its left, facing up the field: the trainer moves
     // further left (strafe > 0 is to the robot's left), never across the teammate.
     const DemoCommand c = d.command(parallel_scene(0.0, {-0.2, 0.0, 0}, {-0.2, -0.3, 0}));
     EXPECT_GT(c.strafe, 0.3) << "seed " << run_seed;
     // And to the right of it, it moves further right.
-    Demonstrator e(Behavior::kMoveInParallel, FieldModel::standard(), p);
-    e.start_run(0.0);
+    Demonstrator e = parallel_trainer(0.0, seed);
     const DemoCommand f = e.command(parallel_scene(0.0, {-0.2, -0.3, 0}, {-0.2, 0.0, 0}));
     EXPECT_LT(f.strafe, -0.3) << "seed " << run_seed;
   }
 }
 
 TEST(Demonstrator, MoveInParallelCrossesOverWhenItsSideHasNoRoom) {
-  DemonstratorParams p = quiet();
-  p.reaction_delay_s = 0.0;
-  p.parallel_settle_s = 0.0;
-  Demonstrator d(Behavior::kMoveInParallel, FieldModel::standard(), p);
-  d.start_run(0.0);
+  Demonstrator d = parallel_trainer();
   // The teammate walks 0.1 m from the left wall's corridor limit; the trainer, left of it,
   // has no room there and goes round to its right (strafe < 0).
   const double limit = FieldModel::standard().half_width() - 0.15;  // 0.05 m of room left
@@ -79,11 +82,7 @@ TEST(Demonstrator, MoveInParallelCrossesOverWhenItsSideHasNoRoom) {
 }
 
 TEST(Demonstrator, MoveInParallelCorrectsTheSideWithoutGivingUpSpeed) {
-  DemonstratorParams p = quiet();
-  p.reaction_delay_s = 0.0;
-  p.parallel_settle_s = 0.0;
-  Demonstrator d(Behavior::kMoveInParallel, FieldModel::standard(), p);
-  d.start_run(0.0);
+  Demonstrator d = parallel_trainer();
   // Level with the teammate but 0.3 m too close, facing up the field: full ahead (it walks at
   // full speed too) and full strafe out at the same time.
   const DemoCommand level = d.command(parallel_scene(0.0, {-0.2, 0.3, 0}, {-0.2, 0.0, 0}));
@@ -99,11 +98,7 @@ TEST(Demonstrator, MoveInParallelCorrectsTheSideWithoutGivingUpSpeed) {
 }
 
 TEST(Demonstrator, MoveInParallelLeavesTheStickAloneWhileTheTeammateSettles) {
-  DemonstratorParams p = quiet();
-  p.reaction_delay_s = 0.0;
-  p.parallel_settle_s = 1.0;
-  Demonstrator d(Behavior::kMoveInParallel, FieldModel::standard(), p);
-  d.start_run(10.0);
+  Demonstrator d = parallel_trainer(1.0, 1, 10.0);
   // Far behind the teammate: from the run's first tick (10.0) to 1 s on, nothing at all.
   TruthSnapshot far_behind = parallel_scene(10.0, {-0.8, 0.3, 0}, {0.0, 0.0, 0});
   for (double t : {10.0, 10.5, 10.9}) {
