@@ -56,14 +56,18 @@ DemoCommand Demonstrator::command(const TruthSnapshot& now) {
   return c;
 }
 
+double Demonstrator::turn_for(double heading_error) const {
+  // A person does not correct small errors: a dead band, then a proportional turn.
+  return std::abs(heading_error) < 0.08 ? 0.0 : clamp1(params_.turn_gain * heading_error);
+}
+
 DemoCommand Demonstrator::steer_to(const Pose2& me, Vec2 target, double face_rad,
                                    double speed) const {
   DemoCommand c;
   const Vec2 local = me.to_local(target);
   const double dist = local.norm();
   const double heading_error = wrap_angle(face_rad - me.theta);
-  // A person does not correct small errors: a dead band, then a proportional turn.
-  c.turn = std::abs(heading_error) < 0.08 ? 0.0 : clamp1(params_.turn_gain * heading_error);
+  c.turn = turn_for(heading_error);
   if (dist > 0.04) {
     const double scale = speed * std::min(1.0, dist / 0.2);
     c.forward = clamp1(scale * local.x / dist);
@@ -82,7 +86,7 @@ DemoCommand Demonstrator::policy(const TruthSnapshot& seen) {
     case Behavior::kGetObject: {
       // Walk up to the ball: turn towards it, go when roughly facing it (Fig. 2a).
       const Polar to_ball = polar_from(me, seen.ball);
-      c.turn = std::abs(to_ball.bearing) < 0.08 ? 0.0 : clamp1(params_.turn_gain * to_ball.bearing);
+      c.turn = turn_for(to_ball.bearing);
       c.forward = std::abs(to_ball.bearing) < 0.5 ? (to_ball.range < 0.35 ? 0.6 : 1.0) : 0.2;
       c.strafe = clamp1(0.6 * std::sin(to_ball.bearing));
       if (seen.trainee_holds_ball || to_ball.range < 0.2) run_finished_ = true;
@@ -154,8 +158,7 @@ DemoCommand Demonstrator::policy(const TruthSnapshot& seen) {
       // error, so a side correction never costs ground. Steering along the unit vector to
       // the target instead gave up forward speed for every side error and trailed 0.4 m.
       const Vec2 local = me.to_local(target);
-      const double heading_error = wrap_angle(theta_ref - me.theta);
-      c.turn = std::abs(heading_error) < 0.08 ? 0.0 : clamp1(params_.turn_gain * heading_error);
+      c.turn = turn_for(wrap_angle(theta_ref - me.theta));
       c.forward = clamp1((local.x + params_.parallel_lead_m) / params_.parallel_lead_m);
       c.strafe = clamp1(local.y / params_.parallel_side_band_m);
       break;

@@ -65,6 +65,8 @@ class Demonstrator {
  private:
   DemoCommand policy(const TruthSnapshot& seen);
   DemoCommand steer_to(const Pose2& me, Vec2 target, double face_rad, double speed) const;
+  // The trainer's turn for a heading error (rad): none inside a dead band, then proportional.
+  double turn_for(double heading_error) const;
 
   Behavior behavior_;
   FieldModel field_;
