@@ -108,6 +108,22 @@ int run(const std::string& scenario_path, int episodes, std::uint64_t seed,
   auto control = participant.writer(topics::kSimControl);
   auto game = participant.reader(topics::kGameState);
   auto truth = participant.reader(topics::kSimTruth);
+  // --trace also records each robot's own account of its decision (AgentStatus): its
+  // command and the behaviours behind it, with weights and case ids.
+  std::FILE* status_trace = nullptr;
+  decltype(participant.reader(topics::kAgentStatus)) statuses;
+  if (trace) {
+    const std::string status_path = trace_path + ".status.csv";
+    status_trace = std::fopen(status_path.c_str(), "w");
+    if (!status_trace) {
+      throw std::runtime_error(
+          fmt::format("{}: cannot write: {}", status_path, std::strerror(errno)));
+    }
+    std::fputs("# tacit-eval status trace: each robot's command and behaviours each tick\n",
+               status_trace);
+    std::fputs("episode,stamp_s,robot,forward,strafe,turn,action,behaviors\n", status_trace);
+    statuses = participant.reader(topics::kAgentStatus);
+  }
   contract::DataWaiter waiter;
   waiter.attach(*game);
   waiter.attach(*truth);
@@ -177,6 +193,20 @@ int run(const std::string& scenario_path, int episodes, std::uint64_t seed,
         last_frame = to_frame(t);
         for (auto& j : parallel) j.on_frame(last_frame);
       });
+      if (statuses) {
+        statuses->take([&](const msg::AgentStatus& st) {
+          if (!running) return;
+          std::string behaviors;
+          for (const auto& b : st.behaviors()) {
+            behaviors +=
+                fmt::format("{}{}:{}:{:.2f}:{}", behaviors.empty() ? "" : " ", b.name().to_string(),
+                            b.bound_object().to_string(), b.weight(), b.case_id());
+          }
+          fmt::print(status_trace, "{},{:.2f},{},{:.3f},{:.3f},{:.3f},{},{}\n", k, st.stamp(),
+                     st.robot_id(), st.forward(), st.strafe(), st.turn(),
+                     static_cast<int>(st.action()), behaviors);
+        });
+      }
       game->take([&](const msg::GameState& g) {
         if (g.episode() != row.episode || g.seed() != row.seed) return;
         if (g.phase() == msg::PHASE_RUNNING) running = true;
@@ -199,6 +229,7 @@ int run(const std::string& scenario_path, int episodes, std::uint64_t seed,
       }
     }
     if (trace) std::fflush(trace);
+    if (status_trace) std::fflush(status_trace);
     if (!ended) break;
     row.passes = passes.passes();
     for (const auto& j : parallel) {
@@ -230,6 +261,7 @@ int run(const std::string& scenario_path, int episodes, std::uint64_t seed,
   stop.command(msg::SIM_SHUTDOWN);
   control.write(stop);
   if (trace) std::fclose(trace);
+  if (status_trace) std::fclose(status_trace);
 
   const eval::Summary summary = eval::summarise(rows, parallel_names, defend_names);
   eval::RunInfo info{scenario.name, seed, sim_seconds,
