@@ -250,6 +250,34 @@ TEST_F(ArbiterTest, OverrideTakesControlWhenTriggeredAndReleasesAfter) {
   expect_command(arbiter.decide(clear), 1, 0, 0);
 }
 
+TEST_F(ArbiterTest, OverrideWithAWallMarginStepsAwayFromTheWall) {
+  auto controller = make(
+      "  - parallel: [{behavior: get_ball}]\n"
+      "  - override: {behavior: avoid, when: \"obstacle_ahead(0.5)\", wall_margin_m: 0.3,\n"
+      "               until: \"not distance_below(nearest_robot, 0.6)\"}\n");
+  auto& arbiter = dynamic_cast<Arbiter&>(*controller);
+  // Avoid object steps right (strafe -1). In the open field it does.
+  expect_command(arbiter.decide(WorldBuilder().ball({0.8, 0}).opponent({0.4, 0}).build()), 0, -1,
+                 0);
+  arbiter.reset();
+  // 0.15 m from the right-hand wall (y = -0.75), facing +x: the step right is taken left.
+  const auto walled = WorldBuilder({0, -0.6, 0}).ball({0.8, -0.6}).opponent({0.4, -0.6}).build();
+  expect_command(arbiter.decide(walled), 0, 1, 0);
+  EXPECT_TRUE(arbiter.override_triggered(1));
+  // Once it has met the wall, the reversal holds while triggered, also just outside the margin
+  // (no stepping back and forth across it).
+  const auto outside = WorldBuilder({0, -0.4, 0}).ball({0.8, -0.4}).opponent({0.4, -0.4}).build();
+  expect_command(arbiter.decide(outside), 0, 1, 0);
+  // Released, the next trigger starts afresh.
+  expect_command(arbiter.decide(WorldBuilder({0, -0.4, 0}).ball({0.8, -0.4}).build()), 1, 0, 0);
+  EXPECT_FALSE(arbiter.override_triggered(1));
+  expect_command(arbiter.decide(outside), 0, -1, 0);
+  arbiter.reset();
+  // Facing -x near the +y wall, the robot's right is +y: reversed too, in the field frame.
+  const auto turned = WorldBuilder({0, 0.6, kPi}).ball({-0.8, 0.6}).opponent({-0.4, 0.6}).build();
+  expect_command(arbiter.decide(turned), 0, 1, 0);
+}
+
 TEST_F(ArbiterTest, OverrideWithAnUntilHoldsControlUntilThatHolds) {
   auto controller = make(
       "  - parallel: [{behavior: get_ball}]\n"

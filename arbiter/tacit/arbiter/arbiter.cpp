@@ -1,6 +1,7 @@
 #include "tacit/arbiter/arbiter.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace tacit::arbiter {
@@ -8,6 +9,33 @@ namespace tacit::arbiter {
 namespace {
 
 constexpr double kMaxWeight = 1000.0;
+
+// The field walls (bit 0: +x, 1: -x, 2: +y, 3: -y) that the robot's centre is nearer than
+// `margin` to and that the command's translation heads towards.
+unsigned walls_stepped_towards(const world_model::WorldModel& world, const Decision& d,
+                               double margin) {
+  const Pose2& me = world.self_pose();
+  const double c = std::cos(me.theta), s = std::sin(me.theta);
+  const double vx = c * d.forward - s * d.strafe, vy = s * d.forward + c * d.strafe;
+  const double hl = world.field().half_length(), hw = world.field().half_width();
+  unsigned walls = 0;
+  if (vx > 0 && me.x > hl - margin) walls |= 1u;
+  if (vx < 0 && me.x < -hl + margin) walls |= 2u;
+  if (vy > 0 && me.y > hw - margin) walls |= 4u;
+  if (vy < 0 && me.y < -hw + margin) walls |= 8u;
+  return walls;
+}
+
+// `d` with the field-frame component of its translation towards each of `walls` reversed.
+void reverse_towards(const world_model::WorldModel& world, unsigned walls, Decision& d) {
+  const double theta = world.self_pose().theta;
+  const double c = std::cos(theta), s = std::sin(theta);
+  double vx = c * d.forward - s * d.strafe, vy = s * d.forward + c * d.strafe;
+  if (((walls & 1u) && vx > 0) || ((walls & 2u) && vx < 0)) vx = -vx;
+  if (((walls & 4u) && vy > 0) || ((walls & 8u) && vy < 0)) vy = -vy;
+  d.forward = std::clamp(c * vx + s * vy, -1.0, 1.0);
+  d.strafe = std::clamp(-s * vx + c * vy, -1.0, 1.0);
+}
 
 Condition condition_at(const ConfigNode& node, const std::string& key) {
   const auto text = node.get<std::string>(key);
@@ -92,11 +120,12 @@ std::unique_ptr<Arbiter> Arbiter::from_config(const ConfigNode& root) {
     } else if (kind[0] == "override") {
       l.kind = LayerKind::kOverride;
       const ConfigNode o = layer.child("override");
-      o.expect_only({"behavior", "when", "until"});
+      o.expect_only({"behavior", "when", "until", "wall_margin_m"});
       Entry e;
       e.behavior = behavior_at(o);
       e.when = condition_at(o, "when");
       if (o.has("until")) e.until = condition_at(o, "until");
+      e.wall_margin_m = o.number_or("wall_margin_m", 0.0, 0.0, 1.0);
       l.entries.push_back(std::move(e));
     } else {
       // The key's own line (fail() would name its value's, the next line for a block list).
@@ -211,9 +240,20 @@ Decision Arbiter::decide(const world_model::WorldModel& world) const noexcept {
   update_state(context);
   std::optional<Decision> chosen;
   for (std::size_t i = 0; i < layers_.size() && !chosen; ++i) {
-    if (layers_[i].kind != LayerKind::kOverride || !state_[i].triggered) continue;
-    BehaviorOutput out = behaviors_[layers_[i].entries.front().behavior].decide(world);
-    if (out.contributes) chosen = out.decision;
+    LayerState& s = state_[i];
+    if (layers_[i].kind != LayerKind::kOverride) continue;
+    if (!s.triggered) {
+      s.mirrored_walls = 0;
+      continue;
+    }
+    const Entry& e = layers_[i].entries.front();
+    BehaviorOutput out = behaviors_[e.behavior].decide(world);
+    if (!out.contributes) continue;
+    if (e.wall_margin_m > 0) {
+      s.mirrored_walls |= walls_stepped_towards(world, out.decision, e.wall_margin_m);
+      if (s.mirrored_walls) reverse_towards(world, s.mirrored_walls, out.decision);
+    }
+    chosen = out.decision;
   }
   Decision d = chosen ? *chosen : blend(world, context);
   if (auto emergency = avoid_collision(world, d, avoid_, &avoid_state_)) d = *emergency;

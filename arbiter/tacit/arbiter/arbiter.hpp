@@ -19,7 +19,7 @@
 //     - sequence:               # one step at a time; a step ends when its `until` holds
 //         - {behavior: get_ball, until: has_ball}
 //         - {behavior: get_goal, until: "goal_within(0.3)", back_when: "not has_ball"}
-//     - override: {behavior: avoid, when: "obstacle_ahead(0.5)"}
+//     - override: {behavior: avoid, when: "obstacle_ahead(0.5)", wall_margin_m: 0.3}
 //   avoid_collision: {enabled: true}   # optional; see AvoidCollisionParams
 //
 // Each period:
@@ -31,6 +31,12 @@
 //     it when that condition holds (e.g. the ball was lost on the way to the goal); the
 //     step before then runs for at least that period.
 //  2. If an override is triggered, the first such layer (in listed order) drives alone.
+//     With `wall_margin_m` (optional, default 0: off), once a triggered override steps
+//     towards a wall its centre is nearer than that, its steps towards that wall are taken
+//     the other way (the field-frame component of the translation towards the wall is
+//     reversed) until it releases. Avoid object sees the obstacle only (Table I), not the
+//     wall, and steps away from the obstacle's side even where the wall leaves no room to
+//     pass; the upper layer, which knows the field, sends it round the open side.
 //     Otherwise the command is the weighted average, axis by axis, of the active parallel
 //     members and of each sequence's current step (`weight`, default 1); the action (kick,
 //     pass) is that of the heaviest active member proposing one (ties: the first listed).
@@ -86,6 +92,7 @@ class Arbiter final : public Controller {
     std::optional<Condition> until;      // sequence: step done; override: release
     std::optional<Condition> back_when;  // sequence: back to the step before
     double weight = 1;                   // parallel and sequence
+    double wall_margin_m = 0;            // override: take a walled step the other way
   };
   struct Layer {
     LayerKind kind = LayerKind::kParallel;
@@ -94,6 +101,9 @@ class Arbiter final : public Controller {
   struct LayerState {
     std::size_t step = 0;    // sequence
     bool triggered = false;  // override
+    // override with wall_margin_m: the walls it has stepped towards within the margin since
+    // it triggered, whose way its steps are reversed (bit 0: +x, 1: -x, 2: +y, 3: -y)
+    unsigned mirrored_walls = 0;
   };
 
   Arbiter(const char* name, const AvoidCollisionParams& avoid) : name_(name), avoid_(avoid) {}
