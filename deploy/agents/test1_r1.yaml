@@ -9,8 +9,12 @@ behaviors:
 # room, and R1, as fast as R2, cannot make up the lost ground (test 1, seed 1, 100 episodes:
 # R1 ends parallel 0.85 with 0.8 m, 0.54 with 0.5 m; 0.7-1.0 m with cones of 0.6-0.9 rad
 # instead of 0.5 gave 0.77-0.82).
+# wall_margin_m: avoid object sees R3, not the wall (Table I), and with R3 on R1's line by
+# the wall it stepped R1 into the wall and held it there behind R3; within 0.3 m of a wall
+# the upper layer (which knows the field) takes that step the other way, round the open side
+# (seed 1, 100 episodes: R1 ends parallel 0.84 without, 0.88 with).
 layers:
-  - override: {behavior: avoid, when: "obstacle_ahead(0.8)"}
+  - override: {behavior: avoid, when: "obstacle_ahead(0.8)", wall_margin_m: 0.3}
   - parallel:
       - {behavior: parallel}
 avoid_collision: {enabled: true}
