@@ -150,8 +150,10 @@ DemoCommand Demonstrator::policy(const TruthSnapshot& seen) {
       };
       double side = parallel_side_;
       if (room(side) < 0.5 * params_.parallel_distance_m) side = -side;
-      const Vec2 target{mate->x,
-                        std::clamp(mate->y + side * params_.parallel_distance_m, -limit, limit)};
+      // Short of room, the trainer still pushes out towards the trained distance (the wall
+      // holds the robot): a stick left centred there would teach the case-base, which sees
+      // no wall, to be content closer than the trained distance in the open field too.
+      const Vec2 target{mate->x, mate->y + side * params_.parallel_distance_m};
       // Each stick axis on its own, as a person drives beside a walking teammate: full ahead
       // while level or behind (the teammate walks at full speed too, so anything less falls
       // behind), easing off only once parallel_lead_m ahead of level; and strafe from its own
