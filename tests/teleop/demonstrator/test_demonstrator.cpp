@@ -81,6 +81,17 @@ TEST(Demonstrator, MoveInParallelCrossesOverWhenItsSideHasNoRoom) {
   EXPECT_LT(c.strafe, 0.0);
 }
 
+TEST(Demonstrator, MoveInParallelPushesOutWhenTheWallLeavesTooLittleRoom) {
+  Demonstrator d = parallel_trainer();
+  // The teammate walks 0.2 m left of centre; the trainer, left of it against the wall
+  // (0.45 m beside it, room enough to stay on this side), still strafes out towards the
+  // trained 0.6 m: the case-base sees no wall, and a centred stick here would teach it to be
+  // content 0.45 m beside in the open field too.
+  const double wall = FieldModel::standard().half_width() - 0.1;
+  const DemoCommand c = d.command(parallel_scene(0.0, {0.0, wall, 0}, {0.0, wall - 0.45, 0}));
+  EXPECT_DOUBLE_EQ(c.strafe, 1.0);
+}
+
 TEST(Demonstrator, MoveInParallelCorrectsTheSideWithoutGivingUpSpeed) {
   Demonstrator d = parallel_trainer();
   // Level with the teammate but 0.3 m too close, facing up the field: full ahead (it walks at
