@@ -12,7 +12,8 @@ behaviors:
 # wall_margin_m: avoid object sees R3, not the wall (Table I), and with R3 on R1's line by
 # the wall it stepped R1 into the wall and held it there behind R3; within 0.3 m of a wall
 # the upper layer (which knows the field) takes that step the other way, round the open side
-# (seed 1, 100 episodes: R1 ends parallel 0.84 without, 0.88 with).
+# (seed 1, 100 episodes: R1 ends parallel 0.84 without, 0.88 with; 0.92 with it and the move
+# in parallel retrained to push out by the wall; margins 0.2 and 0.45 gave 0.89).
 layers:
   - override: {behavior: avoid, when: "obstacle_ahead(0.8)", wall_margin_m: 0.3}
   - parallel:
