@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -493,6 +494,51 @@ TEST_F(ArbiterTest, HoldingTheBallTheHolderDoesNotPassThroughAnOpponent) {
                                             .build());
   EXPECT_EQ(wait.action, Action::kNone);
   EXPECT_EQ(wait.activations[0].bound_object, "nearest_teammate");
+}
+
+TEST_F(ArbiterTest, HoldingTheBallAgainstAWallTheHolderPassesOrBacksOff) {
+  // The field is 2 x 1.5 m (walls at x = +-1, y = +-0.75; the goal mouth |y| < 0.25). The
+  // holder walks (`toward`) into the corner by the enemy goal, facing -40 deg: its ball, 0.195 m
+  // ahead, is 0.04 m off the sideline. No robot is near.
+  const double a = -40.0 * kPi / 180.0;
+  const Pose2 corner{0.80, -0.58, a};
+  const auto world = [&](Pose2 self, bool holding, std::optional<Pose2> mate) {
+    WorldBuilder w(self);
+    if (holding) w.holding_ball();
+    if (mate) w.teammate("r2", *mate);
+    return w.ball(self.to_world({0.195, 0})).build();
+  };
+  const auto plain =
+      make("  - parallel: [{behavior: get_ball}]\n", "avoid_collision: {enabled: true}\n");
+  const auto walls = make("  - parallel: [{behavior: get_ball}]\n",
+                          "avoid_collision: {enabled: true, wall_clearance_m: 0.05, "
+                          "wall_back: 0.5}\n");
+  expect_command(plain->decide(world(corner, true, std::nullopt)), 1, 0, 0);
+  expect_command(walls->decide(world(corner, false, std::nullopt)), 1, 0, 0);  // no ball
+  // No one to pass to: it walks back off the wall (turning as proposed: not at all here).
+  const Decision back = walls->decide(world(corner, true, std::nullopt));
+  expect_command(back, -0.5, 0, 0);
+  ASSERT_EQ(back.activation_count, 1u);
+  EXPECT_EQ(back.activations[0].name, "avoid_collision");
+  EXPECT_EQ(back.activations[0].bound_object, "wall");
+  // A teammate in the goal mouth: turn to it (left), walking back while the turn would press
+  // the ball into the wall.
+  const Decision turn = walls->decide(world(corner, true, Pose2{1.0, 0.0, 0}));
+  EXPECT_EQ(turn.activations[0].bound_object, "nearest_teammate");
+  EXPECT_NEAR(turn.forward, -0.5, 1e-12);
+  EXPECT_NEAR(turn.turn, 1.0, 1e-12);
+  EXPECT_EQ(turn.action, Action::kNone);
+  // Walking along the sideline (facing +x, the ball 0.04 m off it) is no collision; nor is
+  // facing the goal mouth: that wall is the goal.
+  expect_command(walls->decide(world({0.0, -0.69, 0}, true, std::nullopt)), 1, 0, 0);
+  expect_command(walls->decide(world({0.78, 0.1, 0}, true, std::nullopt)), 1, 0, 0);
+  // Beside the post (the ball at y = 0.26, 0.02 m off the end wall) it is a wall again.
+  expect_command(walls->decide(world({0.785, 0.26, 0}, true, std::nullopt)), -0.5, 0, 0);
+  // Facing the wall but already walking back (`parallel`, its teammate far behind): nothing
+  // to stop.
+  const auto backing = make("  - parallel: [{behavior: parallel}]\n",
+                            "avoid_collision: {enabled: true, wall_clearance_m: 0.05}\n");
+  expect_command(backing->decide(world(corner, true, Pose2{-0.5, -0.5, 0})), -1, 0, 0);
 }
 
 TEST_F(ArbiterTest, LearntBehaviorControllerIsAOneMemberParallelSet) {

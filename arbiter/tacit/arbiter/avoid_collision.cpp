@@ -8,7 +8,7 @@ namespace tacit::arbiter {
 AvoidCollisionParams AvoidCollisionParams::from_config(const ConfigNode& node) {
   node.expect_only({"enabled", "trigger_distance_m", "cone_rad", "ball_reach_m", "ball_cone_rad",
                     "pass_aligned_rad", "pass_max_behind_m", "pass_lane_m", "turn_gain",
-                    "commit_to_pass"});
+                    "commit_to_pass", "wall_clearance_m", "wall_cone_rad", "wall_back"});
   AvoidCollisionParams p;
   p.enabled = node.get_or<bool>("enabled", p.enabled);
   p.trigger_distance_m = node.number_or("trigger_distance_m", p.trigger_distance_m, 0.0, 2.0);
@@ -20,8 +20,39 @@ AvoidCollisionParams AvoidCollisionParams::from_config(const ConfigNode& node) {
   p.pass_lane_m = node.number_or("pass_lane_m", p.pass_lane_m, 0.0, 1.0);
   p.turn_gain = node.number_or("turn_gain", p.turn_gain, 0.0, 20.0);
   p.commit_to_pass = node.get_or<bool>("commit_to_pass", p.commit_to_pass);
+  p.wall_clearance_m = node.number_or("wall_clearance_m", p.wall_clearance_m, 0.0, 0.5);
+  p.wall_cone_rad = node.number_or("wall_cone_rad", p.wall_cone_rad, 0.0, kPi / 2);
+  p.wall_back = node.number_or("wall_back", p.wall_back, 0.0, 1.0);
   return p;
 }
+
+namespace {
+
+// Where a held ball is, from the holder's pose: ahead of the nose of an ERS-7 (half its body,
+// the ball's radius and the weld's gap).
+constexpr double kHeldBallAheadM = 0.15 + 0.04 + 0.005;
+constexpr double kBallRadiusM = 0.04;
+
+// Is the held ball nearer than the clearance to a wall the holder faces into? The end walls
+// stop beside the goal mouth (where the ball clears the posts, it is a goal, not a wall).
+bool wall_ahead(const world_model::WorldModel& world, const AvoidCollisionParams& params) {
+  if (!(params.wall_clearance_m > 0) || !world.holding_ball()) return false;
+  const Pose2& me = world.self_pose();
+  const Vec2 facing{std::cos(me.theta), std::sin(me.theta)};
+  const Vec2 ball = me.position() + kHeldBallAheadM * facing;
+  const FieldModel& f = world.field();
+  const double reach = kBallRadiusM + params.wall_clearance_m;
+  const double into = std::cos(params.wall_cone_rad);
+  auto faces = [&](Vec2 outward) { return dot(facing, outward) > into; };
+  if (f.half_width() - std::abs(ball.y) < reach && faces({0.0, std::copysign(1.0, ball.y)})) {
+    return true;
+  }
+  const bool beside_mouth = std::abs(ball.y) > 0.5 * f.goal_width_m - kBallRadiusM;
+  return beside_mouth && f.half_length() - std::abs(ball.x) < reach &&
+         faces({std::copysign(1.0, ball.x), 0.0});
+}
+
+}  // namespace
 
 std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
                                         const Decision& proposed,
@@ -49,8 +80,10 @@ std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
     return false;
   };
   const bool lane_clear = mate && !lane_blocked();
+  const bool wall = wall_ahead(world, params);
   auto turn_to_pass = [&] {
     Decision d;
+    if (wall) d.forward = -params.wall_back;  // the turn would press the ball into the wall
     const Polar to_mate = polar_from(me, mate->pose.position());
     d.turn = std::clamp(params.turn_gain * to_mate.bearing, -1.0, 1.0);
     const bool aligned = std::abs(to_mate.bearing) < params.pass_aligned_rad;
@@ -63,6 +96,14 @@ std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
   if (state && state->passing) {
     if (mate) return turn_to_pass();  // committed: finish the pass
     state->passing = false;           // the ball (or the teammate) is gone
+  }
+  if (wall && proposed.forward > 0) {
+    if (lane_clear) return turn_to_pass();
+    Decision d;  // back off the wall, turning as proposed (towards the goal, say)
+    d.forward = -params.wall_back;
+    d.turn = proposed.turn;
+    d.explain({"avoid_collision", "wall", 1.0, -1, 0.0});
+    return d;
   }
   const double speed = std::hypot(proposed.forward, proposed.strafe);
   if (speed < 0.05) return std::nullopt;  // not moving: nothing to run into

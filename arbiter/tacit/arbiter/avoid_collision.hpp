@@ -4,7 +4,8 @@
 // towards that robot is removed, so the robot slides past instead of standing in front of it
 // for ever: the paper's plain stop deadlocks against a defender that stands still); holding
 // the ball, turn to the nearest teammate and pass to it. It takes control from everything
-// else while triggered.
+// else while triggered. Holding the ball, a wall can be what it is about to hit too
+// (wall_clearance_m): pass, or back off it.
 
 #include <optional>
 
@@ -40,6 +41,14 @@ struct AvoidCollisionParams {
   // only while the collision is still imminent (false: the turn itself can take the robot in
   // the way out of the cone, and the holder turns back and forth).
   bool commit_to_pass = false;
+  // Holding the ball, a wall ahead counts as a collision too: the ball (at the nose) nearer
+  // than this to a side or end wall (not the goal mouth) while the robot faces into that wall
+  // (within wall_cone_rad of it) and walks on. The holder then passes as above if it can,
+  // and walks back at wall_back (a command, [0, 1]) while it turns, so a ball pressed into
+  // a corner or beside a goal post comes free. 0 (the default): walls are not watched.
+  double wall_clearance_m = 0.0;
+  double wall_cone_rad = 1.0;
+  double wall_back = 0.6;
   static AvoidCollisionParams from_config(const ConfigNode& node);
 };
 
