@@ -528,6 +528,13 @@ TEST_F(ArbiterTest, HoldingTheBallAgainstAWallTheHolderPassesOrBacksOff) {
   EXPECT_NEAR(turn.forward, -0.5, 1e-12);
   EXPECT_NEAR(turn.turn, 1.0, 1e-12);
   EXPECT_EQ(turn.action, Action::kNone);
+  // wall_pass: false: at a wall it only backs off, teammate or not.
+  const auto back_only = make("  - parallel: [{behavior: get_ball}]\n",
+                              "avoid_collision: {enabled: true, wall_clearance_m: 0.05, "
+                              "wall_back: 0.5, wall_pass: false}\n");
+  const Decision off = back_only->decide(world(corner, true, Pose2{1.0, 0.0, 0}));
+  expect_command(off, -0.5, 0, 0);
+  EXPECT_EQ(off.activations[0].bound_object, "wall");
   // Walking along the sideline (facing +x, the ball 0.04 m off it) is no collision; nor is
   // facing the goal mouth: that wall is the goal.
   expect_command(walls->decide(world({0.0, -0.69, 0}, true, std::nullopt)), 1, 0, 0);

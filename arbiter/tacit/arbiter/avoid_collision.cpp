@@ -8,7 +8,8 @@ namespace tacit::arbiter {
 AvoidCollisionParams AvoidCollisionParams::from_config(const ConfigNode& node) {
   node.expect_only({"enabled", "trigger_distance_m", "cone_rad", "ball_reach_m", "ball_cone_rad",
                     "pass_aligned_rad", "pass_max_behind_m", "pass_lane_m", "turn_gain",
-                    "commit_to_pass", "wall_clearance_m", "wall_cone_rad", "wall_back"});
+                    "commit_to_pass", "wall_clearance_m", "wall_cone_rad", "wall_back",
+                    "wall_pass"});
   AvoidCollisionParams p;
   p.enabled = node.get_or<bool>("enabled", p.enabled);
   p.trigger_distance_m = node.number_or("trigger_distance_m", p.trigger_distance_m, 0.0, 2.0);
@@ -23,6 +24,7 @@ AvoidCollisionParams AvoidCollisionParams::from_config(const ConfigNode& node) {
   p.wall_clearance_m = node.number_or("wall_clearance_m", p.wall_clearance_m, 0.0, 0.5);
   p.wall_cone_rad = node.number_or("wall_cone_rad", p.wall_cone_rad, 0.0, kPi / 2);
   p.wall_back = node.number_or("wall_back", p.wall_back, 0.0, 1.0);
+  p.wall_pass = node.get_or<bool>("wall_pass", p.wall_pass);
   return p;
 }
 
@@ -98,7 +100,7 @@ std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
     state->passing = false;           // the ball (or the teammate) is gone
   }
   if (wall && proposed.forward > 0) {
-    if (lane_clear) return turn_to_pass();
+    if (lane_clear && params.wall_pass) return turn_to_pass();
     Decision d;  // back off the wall, turning as proposed (towards the goal, say)
     d.forward = -params.wall_back;
     d.turn = proposed.turn;

@@ -49,6 +49,7 @@ struct AvoidCollisionParams {
   double wall_clearance_m = 0.0;
   double wall_cone_rad = 1.0;
   double wall_back = 0.6;
+  bool wall_pass = true;  // false: at a wall, only back off (passes only for robots in the way)
   static AvoidCollisionParams from_config(const ConfigNode& node);
 };
 
