@@ -3,9 +3,11 @@
 #  ii)  move in parallel (nearest teammate) without the ball and not closest to it
 #  iii) get object (ball) without the ball when closest to it (or searching for it, unseen)
 #  iv)  go sideline when holding the ball
-#  v)   get object (enemy goal) holding the ball within 1 m of the goal, weighted 3:1 over
+#  v)   get object (enemy goal) holding the ball within 1 m of the goal, weighted 10:1 over
 #       go sideline so the robot turns in to the goal instead of into the corner
-# plus the analytical avoid collision (stop; holding the ball, pass to the nearest teammate).
+# plus the analytical avoid collision (stop; holding the ball, pass to the nearest teammate;
+# holding it against a wall, walk back off it turning as proposed: a ball pressed into a corner
+# or beside a post otherwise stays there, the robot unable to turn).
 # (avoid_collision's ball_reach_m, 0 here, makes a ball holder look further ahead: against a
 # defender that goes for the ball 0.35 m helps, against this one it costs goals; see README.)
 controller: arbiter
@@ -21,5 +23,5 @@ layers:
       - {behavior: parallel, when: "not has_ball and ball_known and not closest_to_ball"}
       - {behavior: get_ball, when: "not has_ball and (closest_to_ball or not ball_known)"}
       - {behavior: sideline, when: "has_ball"}
-      - {behavior: get_goal, when: "has_ball and goal_within(1.0)", weight: 3}
-avoid_collision: {enabled: true}
+      - {behavior: get_goal, when: "has_ball and goal_within(1.0)", weight: 10}
+avoid_collision: {enabled: true, wall_clearance_m: 0.05, wall_back: 0.3, wall_pass: false}
