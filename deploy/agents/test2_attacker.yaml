@@ -8,6 +8,9 @@
 # plus the analytical avoid collision (stop; holding the ball, pass to the nearest teammate;
 # holding it against a wall, walk back off it turning as proposed: a ball pressed into a corner
 # or beside a post otherwise stays there, the robot unable to turn).
+# Holding the ball, the robot watches for opponents in a wider cone (ball_cone_rad 1.3 rad
+# around its motion instead of 0.8): a defender closing in from the side, or one the holder is
+# turning into, stops it before its body strips the ball off the holder's nose.
 # (avoid_collision's ball_reach_m, 0 here, makes a ball holder look further ahead: against a
 # defender that goes for the ball 0.35 m helps, against this one it costs goals; see README.)
 controller: arbiter
@@ -24,4 +27,4 @@ layers:
       - {behavior: get_ball, when: "not has_ball and (closest_to_ball or not ball_known)"}
       - {behavior: sideline, when: "has_ball"}
       - {behavior: get_goal, when: "has_ball and goal_within(1.0)", weight: 10}
-avoid_collision: {enabled: true, wall_clearance_m: 0.05, wall_back: 0.3, wall_pass: false}
+avoid_collision: {enabled: true, ball_cone_rad: 1.3, wall_clearance_m: 0.05, wall_back: 0.3, wall_pass: false}
