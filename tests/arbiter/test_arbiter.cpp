@@ -128,8 +128,18 @@ TEST_F(ArbiterTest, MembersWithoutTheirObjectAreListedButLeftOut) {
 }
 
 TEST_F(ArbiterTest, DefendObjectLooksForTheBallItDefendsAgainst) {
+  // Without what it defends against, the defender turns its back to what it defends (the own
+  // goal, blue's at -x) and stands there while the head pans: it comes from the far side.
   const auto arbiter = make("  - parallel: [{behavior: defend}]\n");
-  expect_command(arbiter->decide(WorldBuilder().build()), 0, 0, BoundBehavior::kSearchTurn);
+  expect_command(arbiter->decide(WorldBuilder({0, 0, 0}).build()), 0, 0, 0);
+  expect_command(arbiter->decide(WorldBuilder({0, 0, 0.4}).build()), 0, 0, 0);  // near enough
+  const Decision facing_goal = arbiter->decide(WorldBuilder({0, 0, kPi}).build());
+  EXPECT_DOUBLE_EQ(std::abs(facing_goal.turn), BoundBehavior::kSearchTurn);  // either way
+  EXPECT_EQ(facing_goal.forward, 0.0);
+  expect_command(arbiter->decide(WorldBuilder({0, 0, kPi / 2}).build()), 0, 0,
+                 -BoundBehavior::kSearchTurn);  // the goal on its left: turns right
+  expect_command(arbiter->decide(WorldBuilder({0, 0, -kPi / 2}).build()), 0, 0,
+                 BoundBehavior::kSearchTurn);
   expect_command(arbiter->decide(WorldBuilder().ball({0.5, 0}).build()), 0, 1, 0);
 }
 

@@ -119,6 +119,18 @@ BehaviorOutput BoundBehavior::decide(const world_model::WorldModel& world) const
     out.contributes = learnt_.behavior() == cbr::Behavior::kGetObject ||
                       learnt_.behavior() == cbr::Behavior::kDefendObject;
     if (out.contributes) d.turn = kSearchTurn;
+    if (learnt_.behavior() == cbr::Behavior::kDefendObject && object1_) {
+      // Defend object, no attacker in sight: it comes from beyond what is defended. Face away
+      // from that (as the trainer stands, facing the field) and let the panning head look,
+      // rather than spin: spinning, the robot both loses its pose and sweeps its view past
+      // the attacker as often as onto it.
+      if (const auto defended = resolve(*object1_, world)) {
+        const double away = wrap_angle(polar_from(s.robot, *defended).bearing + kPi);
+        d.turn = std::abs(away) < kFacingAway_rad
+                     ? 0.0
+                     : std::clamp(1.2 * away, -kSearchTurn, kSearchTurn);
+      }
+    }
     d.explain({name, bound_object_, 1.0, -1, 0.0});
     return out;
   }

@@ -51,6 +51,8 @@ class BoundBehavior {
   // Turn command get object and defend object use to look for an object they do not know
   // about.
   static constexpr double kSearchTurn = 0.6;
+  // Defend object without an attacker: turned away from the defended object to this much.
+  static constexpr double kFacingAway_rad = 0.5;
 
  private:
   cbr::LearntBehavior learnt_;

@@ -5,7 +5,9 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <random>
 #include <vector>
 
 #include "sim_robot.hpp"
@@ -348,6 +350,87 @@ TEST(ParticleFilterPredict, MovesCloudByOdometryInItsFrame) {
   EXPECT_GT(e.covariance(0, 0) + e.covariance(1, 1), 2 * 0.001 * 0.001);
 }
 
+// A walker pushing against a robot it cannot move: its legs report a step forward every
+// period while it stands (as the sim's gait odometry does in contact). It sees the landmarks
+// a panning head shows it from where it really is.
+double error_after_pushing(const ParticleFilterParams& params) {
+  const FieldModel field = FieldModel::standard();
+  SimRobotConfig look;  // camera, head and sighting noise as the sim robot's
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  const Pose2 truth{0.6, 0.1, kPi};  // at its goal, facing the attacker
+  ParticleFilter pf(field, params);
+  pf.reset_around(truth, 0.02, 0.02);
+  double worst = 0;
+  for (int k = 1; k <= 50; ++k) {
+    pf.predict({0.025, 0.0, 0.0});  // full speed ahead, says the gait
+    const double t = k * look.control_period_s;
+    const double pan =
+        look.head_pan_amplitude_rad * std::sin(2.0 * kPi * t / look.head_pan_period_s);
+    std::vector<LandmarkObservation> seen;
+    for (const Landmark& lm : field.landmarks) {
+      const Polar p = polar_from(truth, lm.position);
+      if (p.range > look.max_range_m ||
+          std::abs(wrap_angle(p.bearing - pan)) > 0.5 * look.camera_fov_rad) {
+        continue;
+      }
+      seen.push_back({lm.id, p.range * (1.0 + look.range_noise_fraction * gauss(rng)),
+                      wrap_angle(p.bearing + look.bearing_noise_rad * gauss(rng))});
+    }
+    pf.correct(seen);
+    if (k >= 20) worst = std::max(worst, position_error(pf.estimate().pose, truth));
+  }
+  return worst;
+}
+
+TEST(ParticleFilterPredict, SlippingParticlesFollowAWalkerThatIsBlocked) {
+  ParticleFilterParams slipping = params_with_seed(3);
+  slipping.odom_slip_fraction = 0.5;
+  slipping.odom_slip_min_scale = -1.0;
+  const double with_slip = error_after_pushing(slipping);
+  const double without = error_after_pushing(params_with_seed(3));
+  // 5 s of pushing: the plain motion model believes the legs and walks off (2.5 cm a period
+  // against the landmarks' pull); with slipping particles the cloud stays on the robot.
+  EXPECT_LT(with_slip, 0.10);
+  EXPECT_GT(without, 1.5 * with_slip);
+}
+
+// Walking freely (the odometry right to 5 %), the slipping share costs some precision: the
+// landmarks alone hold the cloud's slipping half.
+struct WalkErrors {
+  double mean = 0, worst = 0;
+};
+WalkErrors walk_errors(const ParticleFilterParams& p, std::uint64_t seed) {
+  const FieldModel field = FieldModel::standard();
+  SimRobot robot(field, robot_with_seed(seed));
+  ParticleFilter pf(field, p);
+  pf.reset_uniform();
+  WalkErrors e;
+  int n = 0;
+  for (int k = 1; k <= 300; ++k) {
+    const double err = position_error(step(robot, pf).pose, robot.pose());
+    if (k < 30) continue;
+    e.mean += err, ++n;
+    e.worst = std::max(e.worst, err);
+  }
+  e.mean /= n;
+  return e;
+}
+
+TEST(ParticleFilterPredict, SlippingParticlesStillFollowAWalkingRobot) {
+  for (std::uint64_t seed : {11u, 12u, 13u}) {
+    ParticleFilterParams p = params_with_seed(seed);
+    const WalkErrors plain = walk_errors(p, seed);
+    p.odom_slip_fraction = 0.5;
+    p.odom_slip_min_scale = -1.0;
+    const WalkErrors slipping = walk_errors(p, seed);
+    std::printf("seed %d: mean %.3f worst %.3f m plain, mean %.3f worst %.3f m slipping\n",
+                static_cast<int>(seed), plain.mean, plain.worst, slipping.mean, slipping.worst);
+    EXPECT_LT(slipping.mean, 0.06) << "seed " << seed;
+    EXPECT_LT(slipping.worst, 0.2) << "seed " << seed;
+  }
+}
+
 // --- 5. configuration -------------------------------------------------------------------------
 
 TEST(ParticleFilterParams, FromConfigAcceptsValidMap) {
@@ -358,6 +441,8 @@ bearing_sigma_rad: 0.04
 alpha_slow: 0.02
 alpha_fast: 0.25
 max_injection_fraction: 0.1
+odom_slip_fraction: 0.5
+odom_slip_min_scale: -1
 seed: 99
 )",
                                                   "pf.yaml");
@@ -368,6 +453,8 @@ seed: 99
   EXPECT_DOUBLE_EQ(p.alpha_slow, 0.02);
   EXPECT_DOUBLE_EQ(p.alpha_fast, 0.25);
   EXPECT_DOUBLE_EQ(p.max_injection_fraction, 0.1);
+  EXPECT_DOUBLE_EQ(p.odom_slip_fraction, 0.5);
+  EXPECT_DOUBLE_EQ(p.odom_slip_min_scale, -1.0);
   EXPECT_EQ(p.seed, 99u);
   // Keys left out keep their defaults.
   const ParticleFilterParams d;
@@ -404,6 +491,8 @@ TEST(ParticleFilterParams, FromConfigRejectsBadValues) {
   expect_rejected("alpha_fast: fast\n", "alpha_fast");
   expect_rejected("alpha_slow: 0.5\nalpha_fast: 0.1\n", "alpha_slow");
   expect_rejected("seed: -3\n", "seed");
+  expect_rejected("odom_slip_fraction: 1.5\n", "odom_slip_fraction");
+  expect_rejected("odom_slip_min_scale: -2\n", "odom_slip_min_scale");
 }
 
 TEST(ParticleFilterParams, FromConfigRejectsUnknownKey) {

@@ -59,5 +59,22 @@ TEST(ParticleFilterNoMalloc, UpdateAndEstimateDoNotAllocate) {
   pf.reset_uniform();
 }
 
+TEST(ParticleFilterNoMalloc, SlippingOdometryDoesNotAllocate) {
+  const FieldModel field = FieldModel::standard();
+  sim::SimRobot robot(field, sim::SimRobotConfig{});
+  ParticleFilterParams params;
+  params.odom_slip_fraction = 0.5;
+  params.odom_slip_min_scale = -1.0;
+  ParticleFilter pf(field, params);
+  pf.reset_uniform();
+  for (int k = 0; k < 100; ++k) {
+    const sim::SimStep s = robot.step();
+    NoEigenMalloc guard;
+    pf.predict(s.odometry);
+    pf.correct(s.observations);
+    ASSERT_TRUE(pf.estimate().covariance.allFinite());
+  }
+}
+
 }  // namespace
 }  // namespace tacit::localization

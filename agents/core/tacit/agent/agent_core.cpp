@@ -54,8 +54,28 @@ void AgentCore::start_episode(std::uint64_t episode_seed) {
   config_.controller->reset();
 }
 
+bool AgentCore::contact_plausible() const {
+  const auto& p = config_.localization;
+  if (p.odom_slip_fraction <= 0) return false;
+  if (p.odom_slip_contact_m <= 0) return true;
+  // From last period's belief: a robot that close, or a wall.
+  const Vec2 me = estimate_.pose.position();
+  const FieldModel& field = world_.field();
+  if (std::abs(me.x) > field.half_length() - p.odom_slip_wall_m ||
+      std::abs(me.y) > field.half_width() - p.odom_slip_wall_m) {
+    return true;
+  }
+  for (const auto& o : world_.opponents()) {
+    if ((o.position - me).norm() < p.odom_slip_contact_m) return true;
+  }
+  for (const auto& t : world_.teammates()) {
+    if ((t.pose.position() - me).norm() < p.odom_slip_contact_m) return true;
+  }
+  return false;
+}
+
 arbiter::Decision AgentCore::step(const Perception& perception) {
-  filter_.predict(perception.odometry);
+  filter_.predict(perception.odometry, contact_plausible());
   filter_.correct(perception.landmarks);
   estimate_ = filter_.estimate();
   const double sigma =

@@ -50,6 +50,9 @@ class AgentCore {
   const char* controller_name() const { return config_.controller->name(); }
 
  private:
+  // Whether this period's odometry may be a blocked walker's (localization.odom_slip_*).
+  bool contact_plausible() const;
+
   std::string robot_id_;
   AgentConfig config_;
   localization::ParticleFilter filter_;

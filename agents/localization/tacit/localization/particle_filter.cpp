@@ -49,7 +49,9 @@ ParticleFilterParams ParticleFilterParams::from_config(const ConfigNode& node) {
   node.expect_only({"num_particles", "odom_trans_sigma_per_m", "odom_rot_sigma_per_rad",
                     "odom_rot_sigma_per_m", "odom_min_trans_sigma_m", "odom_min_rot_sigma_rad",
                     "range_sigma_fraction", "range_sigma_min_m", "bearing_sigma_rad", "alpha_slow",
-                    "alpha_fast", "max_injection_fraction", "resample_ess_fraction", "seed"});
+                    "alpha_fast", "max_injection_fraction", "resample_ess_fraction",
+                    "odom_slip_fraction", "odom_slip_min_scale", "odom_slip_contact_m",
+                    "odom_slip_wall_m", "seed"});
   ParticleFilterParams p;
   const double n = node.number_or("num_particles", p.num_particles, 10, 100000);
   if (n != std::floor(n)) node.fail("num_particles", "must be a whole number");
@@ -75,6 +77,10 @@ ParticleFilterParams ParticleFilterParams::from_config(const ConfigNode& node) {
   p.max_injection_fraction =
       node.number_or("max_injection_fraction", p.max_injection_fraction, 0, 1);
   p.resample_ess_fraction = node.number_or("resample_ess_fraction", p.resample_ess_fraction, 0, 1);
+  p.odom_slip_fraction = node.number_or("odom_slip_fraction", p.odom_slip_fraction, 0, 1);
+  p.odom_slip_min_scale = node.number_or("odom_slip_min_scale", p.odom_slip_min_scale, -1, 1);
+  p.odom_slip_contact_m = node.number_or("odom_slip_contact_m", p.odom_slip_contact_m, 0, 5);
+  p.odom_slip_wall_m = node.number_or("odom_slip_wall_m", p.odom_slip_wall_m, 0, 5);
   p.seed = node.get_or<std::uint64_t>("seed", p.seed);
   return p;
 }
@@ -93,7 +99,7 @@ ParticleFilter::ParticleFilter(const FieldModel& field, const ParticleFilterPara
   }
   const Eigen::Index n = params_.num_particles;
   for (Eigen::ArrayXf* a : {&x_, &y_, &theta_, &w_, &log_w_, &cos_, &sin_, &lx_, &ly_, &r_,
-                            &loglik_, &nx_, &ny_, &ntheta_, &nlog_w_}) {
+                            &loglik_, &nx_, &ny_, &ntheta_, &nlog_w_, &slip_t_, &slip_r_}) {
     a->setZero(n);
   }
   const Eigen::Index pairs = (3 * n + 1) / 2;  // Box-Muller gives two samples per pair
@@ -191,7 +197,7 @@ void ParticleFilter::reset_around(const Pose2& pose, double sigma_xy_m, double s
 // ---------------------------------------------------------------------------------------
 // Motion update
 
-void ParticleFilter::predict(const Pose2& odometry_delta) {
+void ParticleFilter::predict(const Pose2& odometry_delta, bool may_slip) {
   const double dx = odometry_delta.x, dy = odometry_delta.y;
   if (!std::isfinite(dx) || !std::isfinite(dy) || !std::isfinite(odometry_delta.theta)) return;
   const double trans = std::hypot(dx, dy);
@@ -207,11 +213,27 @@ void ParticleFilter::predict(const Pose2& odometry_delta) {
   cos_ = theta_.cos();
   sin_ = theta_.sin();
   // Noisy increment per particle, in its own frame; then composed like Pose2::compose.
-  lx_ = static_cast<float>(dx) + sigma_t * normal_.head(n);
-  ly_ = static_cast<float>(dy) + sigma_t * normal_.segment(n, n);
-  x_ += cos_ * lx_ - sin_ * ly_;
-  y_ += sin_ * lx_ + cos_ * ly_;
-  theta_ += static_cast<float>(dth) + sigma_r * normal_.segment(2 * n, n);
+  if (may_slip && params_.odom_slip_fraction > 0) {
+    // Slipping particles: each takes a random share of this step's motion.
+    const float lo = static_cast<float>(params_.odom_slip_min_scale);
+    const float p = static_cast<float>(params_.odom_slip_fraction);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const bool slips = uniform01() < p;
+      slip_t_[i] = slips ? lo + (1.0f - lo) * uniform01() : 1.0f;
+      slip_r_[i] = slips ? lo + (1.0f - lo) * uniform01() : 1.0f;
+    }
+    lx_ = static_cast<float>(dx) * slip_t_ + sigma_t * normal_.head(n);
+    ly_ = static_cast<float>(dy) * slip_t_ + sigma_t * normal_.segment(n, n);
+    x_ += cos_ * lx_ - sin_ * ly_;
+    y_ += sin_ * lx_ + cos_ * ly_;
+    theta_ += static_cast<float>(dth) * slip_r_ + sigma_r * normal_.segment(2 * n, n);
+  } else {
+    lx_ = static_cast<float>(dx) + sigma_t * normal_.head(n);
+    ly_ = static_cast<float>(dy) + sigma_t * normal_.segment(n, n);
+    x_ += cos_ * lx_ - sin_ * ly_;
+    y_ += sin_ * lx_ + cos_ * ly_;
+    theta_ += static_cast<float>(dth) + sigma_r * normal_.segment(2 * n, n);
+  }
   wrap_in_place(theta_);
 }
 

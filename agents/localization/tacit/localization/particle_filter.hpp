@@ -29,7 +29,20 @@ struct ParticleFilterParams {
   double alpha_fast = 0.3;                // short-term likelihood average rate
   double max_injection_fraction = 0.20;   // at most this share of particles re-drawn per step
   double resample_ess_fraction = 0.5;     // resample when ESS < this * N
-  std::uint64_t seed = 1;                 // RNG seed (runs are reproducible)
+  // A walker's odometry is what its legs believe: pushing against a robot or a wall, it
+  // reports motion it does not make (or none while it is pushed). This share of the
+  // particles takes only a random part of each step's odometry, in [slip_min_scale, 1]
+  // (translation and rotation each), so the cloud keeps a hypothesis of being blocked and
+  // the landmarks choose.
+  // Walking freely the slipping share costs precision (the landmarks alone hold it), so the
+  // agent asks for it only while a contact is plausible: a robot believed within
+  // odom_slip_contact_m (centre to centre), or a wall within odom_slip_wall_m of the centre
+  // (0: always).
+  double odom_slip_fraction = 0.0;
+  double odom_slip_min_scale = 0.0;
+  double odom_slip_contact_m = 0.0;
+  double odom_slip_wall_m = 0.2;
+  std::uint64_t seed = 1;  // RNG seed (runs are reproducible)
 
   // Reads `node` (every key optional); throws ConfigError naming file, line and key.
   static ParticleFilterParams from_config(const ConfigNode& node);
@@ -56,8 +69,9 @@ class ParticleFilter {
   void reset_around(const Pose2& pose, double sigma_xy_m, double sigma_theta_rad);
 
   // Moves every particle by the odometry increment (robot frame) plus noise. Non-finite
-  // increments, or ones longer than 10 m, are ignored.
-  void predict(const Pose2& odometry_delta);
+  // increments, or ones longer than 10 m, are ignored. With may_slip (and odom_slip_fraction
+  // set), that share of the particles takes only a random part of the increment.
+  void predict(const Pose2& odometry_delta, bool may_slip = true);
   // Weighs particles by the observations, injects random particles when the likelihood
   // drops (kidnap), and resamples when the weights degenerate. No-op when empty.
   // Observations of unknown landmark ids or non-finite values are ignored.
@@ -99,6 +113,7 @@ class ParticleFilter {
   Eigen::ArrayXf cos_, sin_;                    // per-particle heading, computed once per step
   Eigen::ArrayXf lx_, ly_, r_, loglik_;         // per-step scratch (r_ holds 1 / range)
   Eigen::ArrayXf u1_, u2_, normal_;             // Box-Muller scratch
+  Eigen::ArrayXf slip_t_, slip_r_;              // per-particle odometry scale (slip)
   Eigen::ArrayXf nx_, ny_, ntheta_, nlog_w_;    // resampling targets (swapped in)
   std::vector<float> landmark_x_, landmark_y_;  // indexed by landmark id
   std::vector<char> landmark_known_;
