@@ -13,7 +13,7 @@ ball:
 robots:
   - id: r1
     team: yellow
-    config: agents/trainee.yaml
+    config: agents/trainee_defend_object.yaml
     start: {x: [0.3, 0.85], y: [-0.6, 0.6], theta_deg: [90, 270]}
     noise: {velocity_fraction: 0.05, odometry_fraction: 0.05, range_fraction: 0.05, bearing_deg: 2, detection_probability: 0.9}
   - id: r2
