@@ -151,7 +151,7 @@ DemoCommand Demonstrator::policy(const TruthSnapshot& seen) {
       const double off = std::abs(to_ball.bearing);
       c.turn =
           off >= kFullTurn ? std::copysign(kPushed, to_ball.bearing) : to_ball.bearing / kFullTurn;
-      const double walk = kPushed - 0.7 * std::clamp((0.55 - to_ball.range) / 0.3, 0.0, 1.0);
+      const double walk = kPushed;
       c.forward = walk * std::clamp((kWalkNone - off) / (kWalkNone - kWalkUpTo), 0.0, 1.0);
       c.strafe = 0.0;
       if (seen.trainee_holds_ball || to_ball.range < 0.2) run_finished_ = true;

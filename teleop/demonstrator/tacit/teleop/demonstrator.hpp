@@ -60,11 +60,11 @@ struct DemonstratorParams {
   // the turn on the spot. The trainer takes the sim's new start only when it is such a
   // place (otherwise it asks for another at once; nothing of it is recorded).
   bool choose_starts = true;  // false: drive whatever start comes (--play)
-  double walk_start_min_m = 0.4, walk_start_max_m = 1.4;
-  double walk_start_bearing_deg = 20;  // placed facing the ball within this
-  int turn_run_every = 4;              // 0: never
-  double turn_start_min_m = 0.35, turn_start_max_m = 0.45;
-  double turn_start_min_bearing_deg = 60, turn_start_max_bearing_deg = 120;
+  double walk_start_min_m = 0.4, walk_start_max_m = 1.0;
+  double walk_start_bearing_deg = 12;  // placed facing the ball within this
+  int turn_run_every = 6;              // 0: never
+  double turn_start_min_m = 0.35, turn_start_max_m = 0.5;
+  double turn_start_min_bearing_deg = 50, turn_start_max_bearing_deg = 130;
   std::uint64_t seed = 1;
 };
 
