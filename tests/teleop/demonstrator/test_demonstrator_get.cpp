@@ -27,6 +27,7 @@ Demonstrator get_trainer(double noise, bool choose_starts = true, std::uint64_t 
   p.reaction_delay_s = 0.0;
   p.axis_noise = noise;
   p.choose_starts = choose_starts;
+  p.get_settle_s = 0.0;
   p.seed = seed;
   Demonstrator d(Behavior::kGetObject, FieldModel::standard(), p);
   d.start_run(0.0);
@@ -114,6 +115,7 @@ TEST(GetObjectTrainer, EveryFewRunsItPlacesTheRobotCloseWithTheBallWellOffToASid
   DemonstratorParams p;
   p.reaction_delay_s = 0.0;
   p.axis_noise = 0.0;
+  p.get_settle_s = 0.0;
   Demonstrator d(Behavior::kGetObject, FieldModel::standard(), p);
   ASSERT_GT(p.turn_run_every, 1);
   double t = 0;
@@ -133,6 +135,24 @@ TEST(GetObjectTrainer, EveryFewRunsItPlacesTheRobotCloseWithTheBallWellOffToASid
   EXPECT_EQ(c.turn, 1.0);
   EXPECT_EQ(c.forward, 0.0);
   EXPECT_EQ(d.runs(), p.turn_run_every);
+}
+
+TEST(GetObjectTrainer, LeavesTheStickAloneForAMomentAfterEachStart) {
+  DemonstratorParams p;
+  p.reaction_delay_s = 0.0;
+  p.axis_noise = 0.08;
+  p.get_settle_s = 0.6;
+  p.choose_starts = false;  // this start is taken, whatever it is
+  Demonstrator d(Behavior::kGetObject, FieldModel::standard(), p);
+  d.start_run(5.0);
+  // The ball well off to the left: nothing at all (not even the tremble) while it settles.
+  for (double t : {5.0, 5.2, 5.5}) {
+    const DemoCommand c = d.command(get_scene(t, {0, 0, 0}, ball_at(0.4, 90)));
+    EXPECT_EQ(c.forward, 0.0) << t;
+    EXPECT_EQ(c.strafe, 0.0) << t;
+    EXPECT_EQ(c.turn, 0.0) << t;
+  }
+  EXPECT_EQ(d.command(get_scene(5.7, {0, 0, 0}, ball_at(0.4, 90))).turn, 1.0);
 }
 
 TEST(GetObjectTrainer, PlayingInSomeoneElsesEpisodesItDrivesWhateverStartComes) {

@@ -70,6 +70,9 @@ DemoCommand Demonstrator::command(const TruthSnapshot& now) {
       now.stamp_s - run_started_s_ < params_.parallel_settle_s) {
     return {};
   }
+  if (behavior_ == Behavior::kGetObject && now.stamp_s - run_started_s_ < params_.get_settle_s) {
+    return {};
+  }
   DemoCommand c = policy(seen_.front());
   if (behavior_ == Behavior::kGetObject) {
     c = joystick_reading(c, now.stamp_s);

@@ -59,6 +59,11 @@ struct DemonstratorParams {
   // turn_run_every-th run is placed close to the ball with it well off to a side, to show
   // the turn on the spot. The trainer takes the sim's new start only when it is such a
   // place (otherwise it asks for another at once; nothing of it is recorded).
+  // Get object: hands off the stick this long after a start, as a person who has just placed
+  // the robot takes up the joystick; the robot finds itself meanwhile (its pose belief is
+  // wrong for a moment after a start, and a ball it sees then is remembered in the wrong
+  // place, so what the trainer did would be recorded against where it is not).
+  double get_settle_s = 0.6;
   bool choose_starts = true;  // false: drive whatever start comes (--play)
   double walk_start_min_m = 0.4, walk_start_max_m = 1.0;
   double walk_start_bearing_deg = 12;  // placed facing the ball within this
