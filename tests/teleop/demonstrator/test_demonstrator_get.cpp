@@ -44,7 +44,7 @@ TEST(GetObjectTrainer, WalksAtFullStickStraightAtTheBallAndTurnsOnTheSpotWhenItI
   Demonstrator d = get_trainer(0.0);
   const DemoCommand ahead = d.command(get_scene(0.0, {0, 0, 0}, ball_at(0.8, 0)));
   EXPECT_EQ(ahead.forward, 1.0);  // pushed against the stop
-  EXPECT_EQ(ahead.strafe, 0.0);   // never used
+  EXPECT_EQ(ahead.strafe, 0.0);   // no sidestep: the ball is straight ahead
   EXPECT_EQ(ahead.turn, 0.0);
   // A few degrees off: inside the stick's dead zone, no correction.
   EXPECT_EQ(d.command(get_scene(0.1, {0, 0, 0}, ball_at(0.8, 5))).turn, 0.0);
@@ -130,7 +130,7 @@ TEST(GetObjectTrainer, EveryFewRunsItPlacesTheRobotCloseWithTheBallWellOffToASid
   d.command(get_scene(t, {0, 0, 0}, ball_at(0.8, 0)));
   EXPECT_TRUE(d.run_finished());
   d.start_run(t + 1);
-  const DemoCommand c = d.command(get_scene(t + 1, {0, 0, 0}, ball_at(0.4, 90)));
+  const DemoCommand c = d.command(get_scene(t + 1, {0, 0, 0}, ball_at(0.33, 90)));
   EXPECT_FALSE(d.run_finished());
   EXPECT_EQ(c.turn, 1.0);
   EXPECT_EQ(c.forward, 0.0);

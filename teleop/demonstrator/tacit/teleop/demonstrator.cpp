@@ -145,7 +145,7 @@ DemoCommand Demonstrator::policy(const TruthSnapshot& seen) {
       // where the hand puts the stick; beyond 1 is pushed against the stop, and the
       // joystick's dead zone leaves small errors uncorrected): the further the ball is off to
       // a side, the harder the turn and the less the walk, turning on the spot when it is
-      // well off; slower the last steps. The strafe axis is left alone.
+      // well off, and sidestepping towards it.
       constexpr double kPushed = 1.3;                 // "full": held against the stop
       constexpr double kFullTurn = 70.0 * kPi / 180;  // off by this much, the stick is full over
       constexpr double kWalkUpTo = 20.0 * kPi / 180;  // full walk while the ball is this near ahead
@@ -156,7 +156,7 @@ DemoCommand Demonstrator::policy(const TruthSnapshot& seen) {
           off >= kFullTurn ? std::copysign(kPushed, to_ball.bearing) : to_ball.bearing / kFullTurn;
       const double walk = kPushed;
       c.forward = walk * std::clamp((kWalkNone - off) / (kWalkNone - kWalkUpTo), 0.0, 1.0);
-      c.strafe = 0.0;
+      c.strafe = 0.7 * std::sin(to_ball.bearing);  // and sidesteps towards it
       if (seen.trainee_holds_ball || to_ball.range < 0.2) run_finished_ = true;
       break;
     }

@@ -68,7 +68,7 @@ struct DemonstratorParams {
   double walk_start_min_m = 0.4, walk_start_max_m = 1.0;
   double walk_start_bearing_deg = 12;  // placed facing the ball within this
   int turn_run_every = 6;              // 0: never
-  double turn_start_min_m = 0.35, turn_start_max_m = 0.5;
+  double turn_start_min_m = 0.28, turn_start_max_m = 0.4;
   double turn_start_min_bearing_deg = 50, turn_start_max_bearing_deg = 130;
   std::uint64_t seed = 1;
 };
