@@ -63,7 +63,7 @@ struct DemonstratorParams {
   // the robot takes up the joystick; the robot finds itself meanwhile (its pose belief is
   // wrong for a moment after a start, and a ball it sees then is remembered in the wrong
   // place, so what the trainer did would be recorded against where it is not).
-  double get_settle_s = 0.6;
+  double get_settle_s = 1.0;
   bool choose_starts = true;  // false: drive whatever start comes (--play)
   double walk_start_min_m = 0.4, walk_start_max_m = 1.0;
   double walk_start_bearing_deg = 12;  // placed facing the ball within this
