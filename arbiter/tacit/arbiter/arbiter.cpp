@@ -10,31 +10,34 @@ namespace {
 
 constexpr double kMaxWeight = 1000.0;
 
+// A command's translation in the field frame (Pose2's rotation, the robot's heading only).
+Vec2 field_translation(const world_model::WorldModel& world, const Decision& d) {
+  return Pose2{0, 0, world.self_pose().theta}.to_world({d.forward, d.strafe});
+}
+
 // The field walls (bit 0: +x, 1: -x, 2: +y, 3: -y) that the robot's centre is nearer than
 // `margin` to and that the command's translation heads towards.
 unsigned walls_stepped_towards(const world_model::WorldModel& world, const Decision& d,
                                double margin) {
   const Pose2& me = world.self_pose();
-  const double c = std::cos(me.theta), s = std::sin(me.theta);
-  const double vx = c * d.forward - s * d.strafe, vy = s * d.forward + c * d.strafe;
+  const Vec2 v = field_translation(world, d);
   const double hl = world.field().half_length(), hw = world.field().half_width();
   unsigned walls = 0;
-  if (vx > 0 && me.x > hl - margin) walls |= 1u;
-  if (vx < 0 && me.x < -hl + margin) walls |= 2u;
-  if (vy > 0 && me.y > hw - margin) walls |= 4u;
-  if (vy < 0 && me.y < -hw + margin) walls |= 8u;
+  if (v.x > 0 && me.x > hl - margin) walls |= 1u;
+  if (v.x < 0 && me.x < -hl + margin) walls |= 2u;
+  if (v.y > 0 && me.y > hw - margin) walls |= 4u;
+  if (v.y < 0 && me.y < -hw + margin) walls |= 8u;
   return walls;
 }
 
 // `d` with the field-frame component of its translation towards each of `walls` reversed.
 void reverse_towards(const world_model::WorldModel& world, unsigned walls, Decision& d) {
-  const double theta = world.self_pose().theta;
-  const double c = std::cos(theta), s = std::sin(theta);
-  double vx = c * d.forward - s * d.strafe, vy = s * d.forward + c * d.strafe;
-  if (((walls & 1u) && vx > 0) || ((walls & 2u) && vx < 0)) vx = -vx;
-  if (((walls & 4u) && vy > 0) || ((walls & 8u) && vy < 0)) vy = -vy;
-  d.forward = std::clamp(c * vx + s * vy, -1.0, 1.0);
-  d.strafe = std::clamp(-s * vx + c * vy, -1.0, 1.0);
+  Vec2 v = field_translation(world, d);
+  if (((walls & 1u) && v.x > 0) || ((walls & 2u) && v.x < 0)) v.x = -v.x;
+  if (((walls & 4u) && v.y > 0) || ((walls & 8u) && v.y < 0)) v.y = -v.y;
+  const Vec2 local = Pose2{0, 0, world.self_pose().theta}.to_local(v);
+  d.forward = std::clamp(local.x, -1.0, 1.0);
+  d.strafe = std::clamp(local.y, -1.0, 1.0);
 }
 
 Condition condition_at(const ConfigNode& node, const std::string& key) {

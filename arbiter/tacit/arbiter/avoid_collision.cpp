@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tacit/camera_model.hpp"
+
 namespace tacit::arbiter {
 
 AvoidCollisionParams AvoidCollisionParams::from_config(const ConfigNode& node) {
@@ -30,10 +32,10 @@ AvoidCollisionParams AvoidCollisionParams::from_config(const ConfigNode& node) {
 
 namespace {
 
+constexpr double kBallRadiusM = Appearance::ball_radius_m;
 // Where a held ball is, from the holder's pose: ahead of the nose of an ERS-7 (half its body,
 // the ball's radius and the weld's gap).
-constexpr double kHeldBallAheadM = 0.15 + 0.04 + 0.005;
-constexpr double kBallRadiusM = 0.04;
+constexpr double kHeldBallAheadM = 0.15 + kBallRadiusM + 0.005;
 
 // Is the held ball nearer than the clearance to a wall the holder faces into? The end walls
 // stop beside the goal mouth (where the ball clears the posts, it is a goal, not a wall).

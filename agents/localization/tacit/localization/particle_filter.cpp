@@ -224,16 +224,15 @@ void ParticleFilter::predict(const Pose2& odometry_delta, bool may_slip) {
     }
     lx_ = static_cast<float>(dx) * slip_t_ + sigma_t * normal_.head(n);
     ly_ = static_cast<float>(dy) * slip_t_ + sigma_t * normal_.segment(n, n);
-    x_ += cos_ * lx_ - sin_ * ly_;
-    y_ += sin_ * lx_ + cos_ * ly_;
     theta_ += static_cast<float>(dth) * slip_r_ + sigma_r * normal_.segment(2 * n, n);
   } else {
     lx_ = static_cast<float>(dx) + sigma_t * normal_.head(n);
     ly_ = static_cast<float>(dy) + sigma_t * normal_.segment(n, n);
-    x_ += cos_ * lx_ - sin_ * ly_;
-    y_ += sin_ * lx_ + cos_ * ly_;
     theta_ += static_cast<float>(dth) + sigma_r * normal_.segment(2 * n, n);
   }
+  // (cos_, sin_ hold the heading before this step's turn.)
+  x_ += cos_ * lx_ - sin_ * ly_;
+  y_ += sin_ * lx_ + cos_ * ly_;
   wrap_in_place(theta_);
 }
 
