@@ -12,9 +12,12 @@
 //   blocked or limping robot's odometry drifts from the truth as a real one's does.
 // * Holding: a free ball whose centre enters the mouth (up to kMouthDepth_m ahead of the nose,
 //   |lateral| < kMouthHalfWidth_m) slowly enough relative to the robot is snapped to the nose and
-//   welded to the robot (rigid b2WeldJoint, no collision between the two). A held ball cannot be
-//   stolen: another robot nosing into it just pushes the holder. Kick/pass destroy the weld and
-//   launch the ball along the robot heading; the kicker cannot re-grab for kRegrabDelay_s.
+//   welded to the robot (b2WeldJoint, no collision between the two). Another robot nosing or
+//   walking into a held ball just pushes the holder (tested), but the weld is a constraint, not
+//   a single body: a holder pressed hard into a robot or a wall can have the ball pulled more
+//   than kHoldBreakDistance_m off its nose, and then it lets go and may not re-grab for
+//   kRegrabDelay_s (a pinned ERS-7 loses the ball from under its chin too). Kick/pass destroy
+//   the weld and launch the ball along the robot heading; the kicker cannot re-grab either.
 // * Referee: a goal when the whole ball is past a goal line (centre more than a radius beyond
 //   it) inside the mouth. Outcomes stick until the next reset/place.
 // * Determinism: every reset rebuilds the b2World from scratch and reseeds every RNG from the
