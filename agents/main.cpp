@@ -469,18 +469,30 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       agent::Perception perceived = to_perception(s);
       perceive(s, detector, detections, perceived);
       arbiter::Decision d = core.step(perceived);
+      arbiter::Decision label;  // in training mode: the trainer's command, for the log
       const bool training = trainer && trainer->training() &&
                             (trainer->tick() > 0 || Clock::now() - trainer_at < kTrainerStale);
       if (trainer_cannot_know) {
         d = arbiter::Decision{};
         d.explain({"training", "trainer (new episode)", 1.0, -1, 0.0});
       } else if (training) {
-        d = arbiter::Decision{};
-        d.forward = trainer->forward();
-        d.strafe = trainer->strafe();
-        d.turn = trainer->turn();
-        d.action = static_cast<arbiter::Action>(trainer->action());
-        d.explain({"training", "trainer", 1.0, -1, 0.0});
+        // The trainer's command is the recorded output; it drives unless the robot corrects
+        // its own driving (corrective training) and the two agree.
+        arbiter::Decision t;
+        t.forward = trainer->forward();
+        t.strafe = trainer->strafe();
+        t.turn = trainer->turn();
+        t.action = static_cast<arbiter::Action>(trainer->action());
+        label = t;
+        agent::TrainingChoice choice = agent::choose_training_command(d, t, config.corrective);
+        d = choice.executed;
+        if (choice.trainer_drives) {
+          d.activation_count = 0;
+          d.explain(
+              {"training", config.corrective ? "trainer (correction)" : "trainer", 1.0, -1, 0.0});
+        } else {
+          d.explain({"training", "own (trainer agrees)", 0.0, -1, 0.0});
+        }
       }
       const auto& est = core.estimate();
 
@@ -566,8 +578,13 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       last_status = status;
       stepped_at = Clock::now();
       if (training) {
+        msg::MotionCommand said = cmd;
+        said.forward(static_cast<float>(label.forward));
+        said.strafe(static_cast<float>(label.strafe));
+        said.turn(static_cast<float>(label.turn));
+        said.action(static_cast<std::uint8_t>(label.action));
         training_out.write(
-            training_sample(core, s, cmd, trainer->behavior().to_string(), ++training_seq));
+            training_sample(core, s, said, trainer->behavior().to_string(), ++training_seq));
       }
       pending.pop_front();  // s is gone from here
     }

@@ -1,4 +1,5 @@
 add_subdirectory(localization)
 add_subdirectory(cbr)
 add_subdirectory(perception)
+add_subdirectory(core)
 add_subdirectory(probe)

@@ -2,3 +2,7 @@
 add_executable(defend_probe defend_probe.cpp)
 target_link_libraries(defend_probe PRIVATE tacit_agent_core tacit_sim tacit_eval_report
                                            tacit_demonstrator CLI11::CLI11)
+# A diagnostic (not a test): corrective demonstration (DAgger) for defend object, in-process.
+add_executable(dagger_probe dagger_probe.cpp)
+target_link_libraries(dagger_probe PRIVATE tacit_agent_core tacit_sim tacit_eval_report
+                                           tacit_demonstrator tacit_casebase_builder CLI11::CLI11)

@@ -1,5 +1,6 @@
 #include "tacit/agent/agent_core.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace tacit::agent {
@@ -12,16 +13,40 @@ std::uint64_t fnv1a(const std::string& s) {
 }
 }  // namespace
 
+CorrectiveTraining CorrectiveTraining::from_config(const ConfigNode& node) {
+  node.expect_only({"takeover"});
+  CorrectiveTraining c;
+  c.takeover = node.get_or<double>("takeover", c.takeover);
+  if (!(c.takeover >= 0 && c.takeover <= 2)) node.fail("takeover", "must be in [0, 2]");
+  return c;
+}
+
+TrainingChoice choose_training_command(const arbiter::Decision& own,
+                                       const arbiter::Decision& trainer,
+                                       const std::optional<CorrectiveTraining>& corrective) {
+  if (corrective && own.action == trainer.action) {
+    const double differ =
+        std::max({std::abs(own.forward - trainer.forward), std::abs(own.strafe - trainer.strafe),
+                  std::abs(own.turn - trainer.turn)});
+    if (differ <= corrective->takeover) return {own, false};
+  }
+  return {trainer, true};
+}
+
 AgentConfig AgentConfig::load(const std::string& path) {
   return from_config(ConfigNode::load_file(path));
 }
 
 AgentConfig AgentConfig::from_config(const ConfigNode& root) {
   root.expect_only({"controller", "placeholder", "behavior", "behaviors", "layers",
-                    "avoid_collision", "localization", "world_model", "expect_trainer"});
+                    "avoid_collision", "localization", "world_model", "expect_trainer",
+                    "corrective_training"});
   AgentConfig c;
   c.file = root.file();
   c.expect_trainer = root.get_or<bool>("expect_trainer", false);
+  if (auto n = root.maybe_child("corrective_training")) {
+    c.corrective = CorrectiveTraining::from_config(*n);
+  }
   c.controller = arbiter::make_controller(root);
   if (auto n = root.maybe_child("localization")) {
     c.localization = localization::ParticleFilterParams::from_config(*n);

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,27 @@
 #include "tacit/world_model/world_model.hpp"
 
 namespace tacit::agent {
+
+// Corrective demonstration (DAgger; Chernova and Veloso's confidence-based autonomy): in
+// training mode the robot drives with its own controller while the trainer watches; the
+// trainer's command is what the training log records, and it is what the robot executes
+// once it differs from the robot's own by more than `takeover` on some axis (or in the
+// action), so the log holds the trainer's answers on the states the learnt behaviour visits.
+struct CorrectiveTraining {
+  double takeover = 0.3;  // Chebyshev over (forward, strafe, turn), [0, 2]
+  // Throws ConfigError naming file, line and key.
+  static CorrectiveTraining from_config(const ConfigNode& node);
+};
+
+// What a robot in training mode executes: the trainer's command, or with corrective
+// training its own while the two agree within the takeover threshold.
+struct TrainingChoice {
+  arbiter::Decision executed;
+  bool trainer_drives = true;
+};
+TrainingChoice choose_training_command(const arbiter::Decision& own,
+                                       const arbiter::Decision& trainer,
+                                       const std::optional<CorrectiveTraining>& corrective);
 
 struct AgentConfig {
   std::string file;
@@ -22,6 +44,9 @@ struct AgentConfig {
   // A trainee of a scripted trainer in lockstep: answer no tick of an episode before the
   // trainer's command for it (so a seeded training run is the same run every time).
   bool expect_trainer = false;
+  // Training mode corrects the robot's own driving instead of replacing it (config key
+  // corrective_training: {takeover: T}); none: the trainer's command always drives.
+  std::optional<CorrectiveTraining> corrective;
   // Throws ConfigError naming file, line and key.
   static AgentConfig load(const std::string& path);
   static AgentConfig from_config(const ConfigNode& root);  // the file already read

@@ -1,0 +1,1 @@
+tacit_add_test(test_agent_core SOURCES test_corrective_training.cpp LIBS tacit_agent_core)
