@@ -66,6 +66,7 @@ struct Options {
   double demo_s = 300, round_s = 300, takeover = 0.3, beta = 0;
   int rounds = 3, episodes = 50;
   long long seed = 1, train_seed = 1;
+  std::string sees0 = "belief", sees = "belief";  // the trainer's view: round 0, later rounds
   std::string order = "append", review = "keep-first", out = "/tmp/dagger_probe";
 };
 
@@ -119,6 +120,15 @@ void train_round(const sim::Scenario& scenario, const std::string& casebase, con
           snap.trainee = wm.self_pose();
           const auto opp = wm.nearest_opponent();
           if (opp) snap.opponents.push_back(Pose2{opp->x, opp->y, 0});
+          if ((casebase.empty() ? o.sees0 : o.sees) == "truth") {
+            snap.trainee = world.robot_pose(i);
+            snap.opponents.clear();
+            for (std::size_t j = 0; j < cores.size(); ++j) {
+              if (scenario.robots[j].team != scenario.robots[i].team) {
+                snap.opponents.push_back(world.robot_pose(j));
+              }
+            }
+          }
           const teleop::DemoCommand c = demo.command(snap);
           const double diff =
               std::max({std::abs(c.forward - dec.forward), std::abs(c.strafe - dec.strafe),
@@ -266,6 +276,8 @@ int main(int argc, char** argv) {
   app.add_option("--train-seed", o.train_seed, "the trainer's seed");
   app.add_option("--order", o.order)->check(CLI::IsMember({"append", "prepend"}));
   app.add_option("--review", o.review);
+  app.add_option("--sees0", o.sees0)->check(CLI::IsMember({"belief", "truth"}));
+  app.add_option("--sees", o.sees)->check(CLI::IsMember({"belief", "truth"}));
   app.add_option("--out", o.out);
   CLI11_PARSE(app, argc, argv);
   std::filesystem::create_directories(o.out);
