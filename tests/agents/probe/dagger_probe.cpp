@@ -65,6 +65,7 @@ agent::AgentConfig learnt_config(const std::string& casebase) {
 struct Options {
   double demo_s = 300, round_s = 300, takeover = 0.3, beta = 0;
   int rounds = 3, episodes = 50;
+  bool lag = false;  // the trainer sees the belief of the tick before, as tacit-teleop does
   long long seed = 1, train_seed = 1;
   std::string sees0 = "belief", sees = "belief";  // the trainer's view: round 0, later rounds
   std::string order = "append", review = "keep-first", out = "/tmp/dagger_probe";
@@ -105,6 +106,8 @@ void train_round(const sim::Scenario& scenario, const std::string& casebase, con
     demo.start_run(0);
     ++episode;
     std::uint64_t tick = 0;
+    teleop::TruthSnapshot prev;
+    prev.trainee = world.robot_pose(di);
     sim::EpisodeOutcome outcome = sim::EpisodeOutcome::kRunning;
     while (outcome == sim::EpisodeOutcome::kRunning && !demo.run_finished() &&
            trained < o.round_s) {
@@ -120,6 +123,12 @@ void train_round(const sim::Scenario& scenario, const std::string& casebase, con
           snap.trainee = wm.self_pose();
           const auto opp = wm.nearest_opponent();
           if (opp) snap.opponents.push_back(Pose2{opp->x, opp->y, 0});
+          if (o.lag) {
+            const teleop::TruthSnapshot now = snap;
+            snap.trainee = prev.trainee;
+            snap.opponents = tick > 0 ? prev.opponents : std::vector<Pose2>{};
+            prev = now;
+          }
           if ((casebase.empty() ? o.sees0 : o.sees) == "truth") {
             snap.trainee = world.robot_pose(i);
             snap.opponents.clear();
@@ -276,6 +285,7 @@ int main(int argc, char** argv) {
   app.add_option("--train-seed", o.train_seed, "the trainer's seed");
   app.add_option("--order", o.order)->check(CLI::IsMember({"append", "prepend"}));
   app.add_option("--review", o.review);
+  app.add_flag("--lag", o.lag, "the trainer acts on the belief of the tick before");
   app.add_option("--sees0", o.sees0)->check(CLI::IsMember({"belief", "truth"}));
   app.add_option("--sees", o.sees)->check(CLI::IsMember({"belief", "truth"}));
   app.add_option("--out", o.out);
