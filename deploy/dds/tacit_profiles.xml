@@ -63,6 +63,15 @@
           </initialPeersList>
         </builtin>
         <participantID>-1</participantID>
+        <!-- User data (every topic's samples) over shared memory only, read by
+             idl/contract/tacit/contract/dds.cpp: Fast DDS 2.9 otherwise sends each sample on
+             every transport, so each camera image also crossed the loopback stack as UDP
+             fragments. Discovery stays on UDP 127.0.0.1. -->
+        <propertiesPolicy>
+          <properties>
+            <property><name>tacit.user_data_transport</name><value>shm</value></property>
+          </properties>
+        </propertiesPolicy>
       </rtps>
     </participant>
 

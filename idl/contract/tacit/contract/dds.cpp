@@ -1,6 +1,9 @@
 #include "tacit/contract/dds.hpp"
 
+#include <fastdds/rtps/attributes/PropertyPolicy.h>
 #include <fastdds/rtps/attributes/ServerAttributes.h>
+#include <fastdds/rtps/transport/TransportInterface.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <spdlog/spdlog.h>
 
 #include <csignal>
@@ -23,6 +26,39 @@ using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
 std::string env_or(const char* name, const std::string& fallback) {
   const char* v = std::getenv(name);
   return (v && *v) ? std::string(v) : fallback;
+}
+
+// A profile with the property tacit.user_data_transport = shm (tacit_localhost) carries user
+// data over its shared-memory transport only; discovery stays on the profile's UDP locators.
+// Left to itself, Fast DDS 2.9 announces a default unicast locator for every transport and a
+// writer sends each sample on all of them: each camera image then went to every reader twice,
+// once through shared memory and once as UDP fragments through the loopback stack.
+void apply_user_data_transport(dds::DomainParticipantQos& qos, const std::string& profile) {
+  const std::string* wanted = eprosima::fastrtps::rtps::PropertyPolicyHelper::find_property(
+      qos.properties(), "tacit.user_data_transport");
+  if (!wanted) return;
+  if (*wanted != "shm") {
+    throw DdsError("profile '" + profile + "': tacit.user_data_transport '" + *wanted +
+                   "': the only value is shm");
+  }
+  auto& locators = qos.wire_protocol().default_unicast_locator_list;
+  if (!locators.empty()) return;  // the profile names its own
+  for (const auto& descriptor : qos.transport().user_transports) {
+    const auto shm =
+        std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(
+            descriptor);
+    if (!shm) continue;
+    // The transport's own default locator (this host's); port 0: the participant picks it as
+    // for any default locator.
+    const std::unique_ptr<eprosima::fastdds::rtps::TransportInterface> transport(
+        shm->create_transport());
+    if (!transport || !transport->getDefaultUnicastLocators(locators, 0) || locators.empty()) {
+      throw DdsError("profile '" + profile + "': no shared-memory locator for user data");
+    }
+    return;
+  }
+  throw DdsError("profile '" + profile +
+                 "': tacit.user_data_transport is shm but the profile has no SHM transport");
 }
 
 std::atomic<bool> g_shutdown{false};
@@ -119,6 +155,7 @@ Participant::Participant(const ParticipantOptions& options) {
                      "': expected <ip>:<port>[;<ip>:<port>...]");
     }
   }
+  apply_user_data_transport(qos, profile_);
   qos.name(options.name);
   const std::string security_dir =
       options.security_dir.empty() ? env_or("TACIT_SECURITY_DIR", "") : options.security_dir;
