@@ -268,13 +268,13 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       config.expect_trainer ? std::chrono::milliseconds(10000) : std::chrono::milliseconds(200);
   Clock::time_point waiting_for_trainer_since{};
   std::uint64_t training_seq = 0;
-  // A teammate not heard from (pose or status) for the pose liveliness lease (pose_reader in
-  // the XML profiles) while this robot plays on is gone: its process died or its link is
-  // down. It leaves the world model at once and comes back with its next pose. (Fast DDS 2.9
-  // does not report lapsed writers to these best-effort readers, so the lease is kept here;
-  // two streams at 10 Hz each keep a lossy link from looking dead. Not in lockstep: there
-  // the sim waits for every agent, and a slow one must not be dropped.)
-  const auto& lease_qos = team_poses->raw()->get_qos().liveliness().lease_duration;
+  // A teammate not heard from (pose or status) for the pose liveliness lease (the lease every
+  // pose writer offers, pose_writer in the XML profiles) while this robot plays on is gone: its
+  // process died or its link is down. It leaves the world model at once and comes back with its
+  // next pose. (Fast DDS 2.9 does not report lapsed writers to these best-effort readers, so the
+  // lease is kept here; two streams at 10 Hz each keep a lossy link from looking dead. Not in
+  // lockstep: there the sim waits for every agent, and a slow one must not be dropped.)
+  const auto& lease_qos = pose_out.raw()->get_qos().liveliness().lease_duration;
   const auto pose_lease = std::chrono::duration_cast<Clock::duration>(
       std::chrono::seconds(lease_qos.seconds) + std::chrono::nanoseconds(lease_qos.nanosec));
   std::map<std::string, Clock::time_point> mate_heard_at;
@@ -285,6 +285,7 @@ int run(const std::string& robot, Team team, const std::string& config_path,
   std::map<std::string, std::uint64_t> mate_heard_tick;
   Clock::time_point stepped_at{};
   msg::AgentStatus last_status;
+  bool waking_on_poses = true;  // see wake_on_poses
   // More sensing than this waiting means the agent is behind: the oldest goes.
   constexpr std::size_t kMaxPending = 8;
 
@@ -302,6 +303,14 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       const auto left = std::chrono::duration_cast<std::chrono::microseconds>(
           republish_at - Clock::now() + std::chrono::milliseconds(1));
       wait = std::clamp(left, std::chrono::microseconds(0), wait);
+    }
+    // In lockstep a teammate's pose is needed only with the next sensing, and it is taken
+    // then: it wakes this robot only while a tick waits for it (six wake-ups a tick fewer
+    // for a team of three). In real time every pose wakes it (its lease, mate_heard_at).
+    const bool wake_on_poses = !lockstep || waiting_for_mates_since != Clock::time_point{};
+    if (wake_on_poses != waking_on_poses) {
+      waiter.wake_on_data(*team_poses, wake_on_poses);
+      waking_on_poses = wake_on_poses;
     }
     waiter.wait(wait);
     game->take([&](const msg::GameState& g) {

@@ -111,7 +111,13 @@
     </participant>
 
     <!-- Sensing: best-effort, newest only. The sim bridge re-sends an unanswered tick in
-         lockstep, so a lost sample costs time, never correctness. -->
+         lockstep, so a lost sample costs time, never correctness.
+         Liveliness: writers offer a lease (sensing 1 s, poses 250 ms); readers request none
+         (infinite, compatible with any offer). A reader with a lease makes Fast DDS 2.9
+         re-arm its liveliness timer on every sample, a wake-up of the participant's event
+         thread each time (about 30 context switches a tick per agent in lockstep), and 2.9
+         does not report lapsed writers to best-effort readers anyway: the agent keeps the
+         teammates' lease itself, from the lease its own pose writer offers (agents/main.cpp). -->
     <data_writer profile_name="sensing_writer">
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
@@ -125,7 +131,6 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>1</sec></lease_duration><announcement_period><sec>0</sec><nanosec>300000000</nanosec></announcement_period></liveliness>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos></topic>
@@ -147,7 +152,6 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>250000000</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>80000000</nanosec></announcement_period></liveliness>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos></topic>

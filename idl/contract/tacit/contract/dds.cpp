@@ -33,6 +33,8 @@ std::string env_or(const char* name, const std::string& fallback) {
 // Left to itself, Fast DDS 2.9 announces a default unicast locator for every transport and a
 // writer sends each sample on all of them: each camera image then went to every reader twice,
 // once through shared memory and once as UDP fragments through the loopback stack.
+// Fast DDS starts every participant profile from the default one (tacit_localhost), so the
+// multi-host profiles inherit the property: without a shared-memory transport it is moot.
 void apply_user_data_transport(dds::DomainParticipantQos& qos, const std::string& profile) {
   const std::string* wanted = eprosima::fastrtps::rtps::PropertyPolicyHelper::find_property(
       qos.properties(), "tacit.user_data_transport");
@@ -42,7 +44,7 @@ void apply_user_data_transport(dds::DomainParticipantQos& qos, const std::string
                    "': the only value is shm");
   }
   auto& locators = qos.wire_protocol().default_unicast_locator_list;
-  if (!locators.empty()) return;  // the profile names its own
+  if (!locators.empty() || qos.transport().use_builtin_transports) return;
   for (const auto& descriptor : qos.transport().user_transports) {
     const auto shm =
         std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(
@@ -57,8 +59,6 @@ void apply_user_data_transport(dds::DomainParticipantQos& qos, const std::string
     }
     return;
   }
-  throw DdsError("profile '" + profile +
-                 "': tacit.user_data_transport is shm but the profile has no SHM transport");
 }
 
 std::atomic<bool> g_shutdown{false};
@@ -284,6 +284,12 @@ void DataWaiter::attach_raw(dds::DataReader* reader) {
   auto& cond = reader->get_statuscondition();
   cond.set_enabled_statuses(dds::StatusMask::data_available());
   waitset_.attach_condition(cond);
+}
+
+void DataWaiter::wake_on_data_raw(dds::DataReader* reader, bool wake) {
+  if (!reader) return;
+  reader->get_statuscondition().set_enabled_statuses(wake ? dds::StatusMask::data_available()
+                                                          : dds::StatusMask::none());
 }
 
 bool DataWaiter::wait(std::chrono::microseconds timeout) {

@@ -234,12 +234,20 @@ class DataWaiter {
   void attach(const Reader<Msg>& reader) {
     attach_raw(reader.raw());
   }
+  // Whether data on an attached reader wakes wait() (on by default). Off, the reader stays
+  // attached and its samples wait in its history; turned on again, data already there wakes
+  // the next wait() at once.
+  template <typename Msg>
+  void wake_on_data(const Reader<Msg>& reader, bool wake) {
+    wake_on_data_raw(reader.raw(), wake);
+  }
   // Returns true if woken by data or wake(), false on timeout.
   bool wait(std::chrono::microseconds timeout);
   void wake();  // safe from a signal-handling thread
 
  private:
   void attach_raw(dds::DataReader* reader);
+  void wake_on_data_raw(dds::DataReader* reader, bool wake);
   dds::WaitSet waitset_;
   dds::GuardCondition guard_;
 };
