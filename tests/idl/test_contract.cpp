@@ -9,12 +9,18 @@
 #include <limits>
 #include <thread>
 
+#include "../integration/domain.hpp"
 #include "tacit/contract/dds.hpp"
 
 namespace tacit::contract {
 namespace {
 
-int test_domain() { return 150 + static_cast<int>(getpid() % 60); }
+// A domain no other test or eval on this machine holds meanwhile (a domain from the pid alone
+// met an eval's team/pose samples under load); the same one for every test in this process.
+int test_domain() {
+  static const int domain = tacit::testing::claim_domain();
+  return domain;
+}
 
 class ContractTest : public ::testing::Test {
  protected:
