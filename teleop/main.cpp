@@ -251,6 +251,7 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
 
   teleop::DemonstratorParams params;
   params.seed = o.seed;
+  params.choose_starts = !o.play;  // in someone else's episodes, every start is theirs
   teleop::Demonstrator demo(behavior, FieldModel::standard(), params);
   std::mt19937_64 reset_rng(o.seed * 7919 + 17);
   spdlog::info("demonstrator training {} on {} for {:.0f} s of sim time, log {}", o.behavior,
@@ -356,6 +357,9 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
   recorder.sync();
   fmt::print("recorded={} gaps={} write_failures={} trained_s={:.1f} log={}\n", recorder.written(),
              recorder.gaps(), recorder.failed(), trained_s, o.log_path);
+  if (demo.runs() > 0 || demo.rejected_starts() > 0) {
+    fmt::print("runs={} starts_turned_down={}\n", demo.runs(), demo.rejected_starts());
+  }
   return recorder.failed() == 0 ? 0 : 1;
 }
 

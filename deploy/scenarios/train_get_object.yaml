@@ -1,7 +1,9 @@
 # Training scenario for get_object (deploy/tacit train; keys documented in test2.yaml).
-# The trainee starts anywhere, facing anywhere: a narrower start (Fig. 2a-like, facing the
-# ball) gives fewer cases but leaves the behaviour without answers close to the ball at
-# large bearings, where it then orbits the ball (test 2: 43 % against 73 %).
+# The sim places the trainee anywhere, facing anywhere; the trainer (teleop/demonstrator) takes
+# only the starts it would place the robot at (Fig. 2a): walk-ups 0.4-1.0 m from the ball,
+# facing it within 12 deg, and every 6th run 0.28-0.4 m from it with the ball 50-130 deg off,
+# to show the turn on the spot. It asks for another start at once otherwise (nothing of a
+# turned-down start is recorded, and it is not counted as training time).
 # The trainee r1 is driven by tacit-teleop; runs restart from varied starts when the
 # trainer asks (sim/control reset), and the trainer stops the sim when it is done.
 name: train_get_object

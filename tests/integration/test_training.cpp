@@ -74,8 +74,11 @@ TEST(Training, RecorderKilledMidRunLeavesAReadableLog) {
   ASSERT_GT(read.records.size(), 200u);
   // Every sample of the robot is a record, in order. Only where a run ends may one be missing:
   // the robot's answer to the tick the trainer asked for a reset on, which the sim never ran,
-  // is not training and is not recorded (it exists or not depending on timing).
-  ASSERT_EQ(read.records.front().seq, 1u);
+  // is not training and is not recorded (it exists or not depending on timing). That holds for
+  // the very first run too: a start the trainer turns down ends its run on its first tick.
+  const auto& first = read.records.front();
+  ASSERT_TRUE(first.seq == 1u || (first.seq == 2u && first.episode > 0))
+      << "the first record is #" << first.seq << " (episode " << first.episode << ")";
   for (std::size_t i = 1; i < read.records.size(); ++i) {
     const auto& a = read.records[i - 1];
     const auto& b = read.records[i];

@@ -1,3 +1,3 @@
 tacit_add_test(test_demonstrator
-  SOURCES test_demonstrator.cpp test_demonstrator_avoid.cpp
+  SOURCES test_demonstrator.cpp test_demonstrator_avoid.cpp test_demonstrator_get.cpp
   LIBS tacit_demonstrator)

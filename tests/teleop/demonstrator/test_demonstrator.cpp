@@ -12,6 +12,7 @@ namespace {
 DemonstratorParams quiet() {
   DemonstratorParams p;
   p.axis_noise = 0.0;  // no tremble: the commands are the policy's own
+  p.get_settle_s = 0.0;
   return p;
 }
 

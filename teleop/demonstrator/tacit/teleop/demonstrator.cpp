@@ -28,13 +28,36 @@ void Demonstrator::start_run(double stamp_s) {
   seen_.clear();
   run_started_s_ = stamp_s;
   run_finished_ = false;
+  turn_run_ = params_.turn_run_every > 0 && (runs_ + 1) % params_.turn_run_every == 0;
   std::bernoulli_distribution coin(0.5);
   sideline_side_ = coin(rng_) ? 1 : -1;
   parallel_side_ = coin(rng_) ? 1.0 : -1.0;
 }
 
+bool Demonstrator::fits_start(const TruthSnapshot& first) const {
+  const Polar to_ball = polar_from(first.trainee, first.ball);
+  const double off_deg = std::abs(to_ball.bearing) * 180.0 / kPi;
+  if (turn_run_) {
+    return to_ball.range >= params_.turn_start_min_m && to_ball.range <= params_.turn_start_max_m &&
+           off_deg >= params_.turn_start_min_bearing_deg &&
+           off_deg <= params_.turn_start_max_bearing_deg;
+  }
+  return to_ball.range >= params_.walk_start_min_m && to_ball.range <= params_.walk_start_max_m &&
+         off_deg <= params_.walk_start_bearing_deg;
+}
+
 DemoCommand Demonstrator::command(const TruthSnapshot& now) {
-  if (seen_.empty()) run_started_s_ = now.stamp_s;
+  if (seen_.empty()) {
+    run_started_s_ = now.stamp_s;
+    if (behavior_ == Behavior::kGetObject && params_.choose_starts && !run_finished_) {
+      if (!fits_start(now)) {
+        ++rejected_starts_;
+        run_finished_ = true;  // not a place for this run: another start, at once
+        return {};
+      }
+      ++runs_;  // the plan (walk up, or turn on the spot) moves on only once a start is taken
+    }
+  }
   seen_.push_back(now);
   // React to what was seen reaction_delay_s ago.
   while (seen_.size() > 1 && seen_[1].stamp_s <= now.stamp_s - params_.reaction_delay_s) {
@@ -47,12 +70,46 @@ DemoCommand Demonstrator::command(const TruthSnapshot& now) {
       now.stamp_s - run_started_s_ < params_.parallel_settle_s) {
     return {};
   }
+  if (behavior_ == Behavior::kGetObject && now.stamp_s - run_started_s_ < params_.get_settle_s) {
+    return {};
+  }
   DemoCommand c = policy(seen_.front());
+  if (behavior_ == Behavior::kGetObject) {
+    c = joystick_reading(c, now.stamp_s);
+    if (now.stamp_s - run_started_s_ > params_.max_run_s) run_finished_ = true;
+    return c;
+  }
   std::normal_distribution<double> tremble(0.0, params_.axis_noise);
   c.forward = clamp1(c.forward + tremble(rng_));
   c.strafe = clamp1(c.strafe + tremble(rng_));
   c.turn = clamp1(c.turn + tremble(rng_));
   if (now.stamp_s - run_started_s_ > params_.max_run_s) run_finished_ = true;
+  return c;
+}
+
+DemoCommand Demonstrator::joystick_reading(const DemoCommand& intended, double stamp_s) {
+  // The tremble wanders (Ornstein-Uhlenbeck, std dev axis_noise, correlation time
+  // hand_tremble_time_s): a person's hand drifts off and back, it does not jump every tick.
+  const double dt = tremble_stamp_s_ < 0 ? 1e9 : std::max(0.0, stamp_s - tremble_stamp_s_);
+  tremble_stamp_s_ = stamp_s;
+  const double keep = std::exp(-dt / std::max(1e-6, params_.hand_tremble_time_s));
+  std::normal_distribution<double> unit(0.0, 1.0);
+  const double intended_axes[3] = {intended.forward, intended.strafe, intended.turn};
+  double read[3];
+  for (int a = 0; a < 3; ++a) {
+    tremble_[a] =
+        keep * tremble_[a] + std::sqrt(1.0 - keep * keep) * params_.axis_noise * unit(rng_);
+    // The stick stops at full travel; the joystick reads nothing inside its dead zone and
+    // rescales the rest (JoystickSource::axis_value).
+    const double stick = clamp1(intended_axes[a] + tremble_[a]);
+    const double dz = params_.stick_dead_zone;
+    read[a] =
+        std::abs(stick) <= dz ? 0.0 : std::copysign((std::abs(stick) - dz) / (1.0 - dz), stick);
+  }
+  DemoCommand c = intended;
+  c.forward = read[0];
+  c.strafe = read[1];
+  c.turn = read[2];
   return c;
 }
 
@@ -84,11 +141,22 @@ DemoCommand Demonstrator::policy(const TruthSnapshot& seen) {
   DemoCommand c;
   switch (behavior_) {
     case Behavior::kGetObject: {
-      // Walk up to the ball: turn towards it, go when roughly facing it (Fig. 2a).
+      // Walk up to the ball (Fig. 2a), with the stick as a person uses it (the values are
+      // where the hand puts the stick; beyond 1 is pushed against the stop, and the
+      // joystick's dead zone leaves small errors uncorrected): the further the ball is off to
+      // a side, the harder the turn and the less the walk, turning on the spot when it is
+      // well off, and sidestepping towards it.
+      constexpr double kPushed = 1.3;                 // "full": held against the stop
+      constexpr double kFullTurn = 70.0 * kPi / 180;  // off by this much, the stick is full over
+      constexpr double kWalkUpTo = 20.0 * kPi / 180;  // full walk while the ball is this near ahead
+      constexpr double kWalkNone = 75.0 * kPi / 180;  // no walk from this far off
       const Polar to_ball = polar_from(me, seen.ball);
-      c.turn = turn_for(to_ball.bearing);
-      c.forward = std::abs(to_ball.bearing) < 0.5 ? (to_ball.range < 0.35 ? 0.6 : 1.0) : 0.2;
-      c.strafe = clamp1(0.6 * std::sin(to_ball.bearing));
+      const double off = std::abs(to_ball.bearing);
+      c.turn =
+          off >= kFullTurn ? std::copysign(kPushed, to_ball.bearing) : to_ball.bearing / kFullTurn;
+      const double walk = kPushed;
+      c.forward = walk * std::clamp((kWalkNone - off) / (kWalkNone - kWalkUpTo), 0.0, 1.0);
+      c.strafe = 0.7 * std::sin(to_ball.bearing);  // and sidesteps towards it
       if (seen.trainee_holds_ball || to_ball.range < 0.2) run_finished_ = true;
       break;
     }

@@ -47,6 +47,29 @@ struct DemonstratorParams {
   double parallel_side_band_m = 0.15;  // move in parallel: full strafe from this side error
   double parallel_settle_s = 1.0;      // move in parallel: stick left alone this long after a start
   double sideline_y_m = 0.55;          // go sideline: the corridor's distance from the centre line
+  // Get object is driven as a person drives a joystick: the hand's tremble is a slowly
+  // wandering offset of the stick (not a fresh jitter every tick), an axis pushed "full" is
+  // held against the stick's stop (where the tremble cannot add to it), and the reading
+  // goes through the joystick's dead zone (an axis left alone reads 0), as JoystickSource
+  // reads a real stick.
+  double hand_tremble_time_s = 0.5;  // how slowly the tremble wanders (its correlation time)
+  double stick_dead_zone = 0.1;      // JoystickParams::dead_zone_fraction's default
+  // Get object: where a run starts, as a trainer places the robot (Fig. 2a). Most runs walk
+  // up to the ball from different positions, placed roughly facing it; every
+  // turn_run_every-th run is placed close to the ball with it well off to a side, to show
+  // the turn on the spot. The trainer takes the sim's new start only when it is such a
+  // place (otherwise it asks for another at once; nothing of it is recorded).
+  // Get object: hands off the stick this long after a start, as a person who has just placed
+  // the robot takes up the joystick; the robot finds itself meanwhile (its pose belief is
+  // wrong for a moment after a start, and a ball it sees then is remembered in the wrong
+  // place, so what the trainer did would be recorded against where it is not).
+  double get_settle_s = 1.0;
+  bool choose_starts = true;  // false: drive whatever start comes (--play)
+  double walk_start_min_m = 0.4, walk_start_max_m = 1.0;
+  double walk_start_bearing_deg = 12;  // placed facing the ball within this
+  int turn_run_every = 6;              // 0: never
+  double turn_start_min_m = 0.28, turn_start_max_m = 0.4;
+  double turn_start_min_bearing_deg = 50, turn_start_max_bearing_deg = 130;
   std::uint64_t seed = 1;
 };
 
@@ -61,6 +84,9 @@ class Demonstrator {
   // A new run began (the sim placed everything anew).
   void start_run(double stamp_s);
   Behavior behavior() const { return behavior_; }
+  // Starts the trainer turned down (get object, choose_starts), and runs begun.
+  int rejected_starts() const { return rejected_starts_; }
+  int runs() const { return runs_; }
 
  private:
   DemoCommand policy(const TruthSnapshot& seen);
@@ -72,7 +98,16 @@ class Demonstrator {
   FieldModel field_;
   DemonstratorParams params_;
   std::mt19937_64 rng_;
+  // Get object: the stick a person holds (see DemonstratorParams), read like a joystick.
+  DemoCommand joystick_reading(const DemoCommand& intended, double stamp_s);
+
   std::deque<TruthSnapshot> seen_;  // recent truth, newest last
+  double tremble_[3] = {0, 0, 0};   // get object: the hand's offset on each axis
+  double tremble_stamp_s_ = -1;     // when it was last moved on (< 0: never)
+  // Get object: whether this start is a place the trainer would put the robot for its run.
+  bool fits_start(const TruthSnapshot& first) const;
+  int runs_ = 0, rejected_starts_ = 0;
+  bool turn_run_ = false;  // this run is placed to show the turn on the spot
   double run_started_s_ = 0;
   bool run_finished_ = false;
   int sideline_side_ = 1;     // which sideline this run follows (+1 left, -1 right)
