@@ -1,7 +1,7 @@
 # Training scenario for get_object (deploy/tacit train; keys documented in test2.yaml).
 # The sim places the trainee anywhere, facing anywhere; the trainer (teleop/demonstrator) takes
-# only the starts it would place the robot at (Fig. 2a): walk-ups 0.4-1.0 m from the ball,
-# facing it within 12 deg, and every 6th run 0.28-0.4 m from it with the ball 50-130 deg off,
+# only the starts it would place the robot at (Fig. 2a): walk-ups 0.4-1.2 m from the ball,
+# facing it within 40 deg, and every 6th run 0.28-0.4 m from it with the ball 50-130 deg off,
 # to show the turn on the spot. It asks for another start at once otherwise (nothing of a
 # turned-down start is recorded, and it is not counted as training time).
 # The trainee r1 is driven by tacit-teleop; runs restart from varied starts when the

@@ -22,8 +22,10 @@ TruthSnapshot get_scene(double stamp_s, Pose2 me, Vec2 ball) {
 }
 
 // A get object trainer reacting at once (so each command answers its own snapshot).
-Demonstrator get_trainer(double noise, bool choose_starts = true, std::uint64_t seed = 1) {
+Demonstrator get_trainer(double noise, bool choose_starts = true, std::uint64_t seed = 1,
+                         bool step_policy = false) {
   DemonstratorParams p;
+  p.get_step_policy = step_policy;  // false: the smooth stick (full turn at 70 deg)
   p.reaction_delay_s = 0.0;
   p.axis_noise = noise;
   p.choose_starts = choose_starts;
@@ -60,6 +62,25 @@ TEST(GetObjectTrainer, WalksAtFullStickStraightAtTheBallAndTurnsOnTheSpotWhenItI
   EXPECT_EQ(c.turn, -1.0);
   EXPECT_EQ(c.forward, 0.0);
   EXPECT_FALSE(d.run_finished());
+}
+
+TEST(GetObjectTrainer, ByDefaultTurnsToTheBallFirstAndThenWalks) {
+  Demonstrator d = get_trainer(0.0, true, 1, true);
+  const DemoCommand ahead = d.command(get_scene(0.0, {0, 0, 0}, ball_at(0.8, 0)));
+  EXPECT_DOUBLE_EQ(ahead.forward, 1.0);
+  EXPECT_EQ(ahead.turn, 0.0);
+  // 20 deg off: still walking nearly full, turning towards it.
+  const DemoCommand a = d.command(get_scene(0.1, {0, 0, 0}, ball_at(0.8, 20)));
+  EXPECT_GT(a.forward, 0.9);
+  EXPECT_GT(a.turn, 0.3);
+  // 60 deg off: a full turn, hardly a walk (0.2 through the dead zone).
+  const DemoCommand b = d.command(get_scene(0.2, {0, 0, 0}, ball_at(0.8, 60)));
+  EXPECT_EQ(b.turn, 1.0);
+  EXPECT_NEAR(b.forward, 0.111, 0.01);
+  // Between, the walk drops gradually (no step for the clustering to split on).
+  const DemoCommand m = d.command(get_scene(0.3, {0, 0, 0}, ball_at(0.8, 30)));
+  EXPECT_LT(m.forward, a.forward);
+  EXPECT_GT(m.forward, b.forward);
 }
 
 TEST(GetObjectTrainer, TheTrembleCannotMoveAStickHeldAgainstItsStopNorAnAxisLeftAlone) {
@@ -133,7 +154,7 @@ TEST(GetObjectTrainer, EveryFewRunsItPlacesTheRobotCloseWithTheBallWellOffToASid
   const DemoCommand c = d.command(get_scene(t + 1, {0, 0, 0}, ball_at(0.33, 90)));
   EXPECT_FALSE(d.run_finished());
   EXPECT_EQ(c.turn, 1.0);
-  EXPECT_EQ(c.forward, 0.0);
+  EXPECT_LT(c.forward, 0.2);  // the default trainer turns hard and barely walks
   EXPECT_EQ(d.runs(), p.turn_run_every);
 }
 
