@@ -47,6 +47,49 @@ struct DemonstratorParams {
   double parallel_side_band_m = 0.15;  // move in parallel: full strafe from this side error
   double parallel_settle_s = 1.0;      // move in parallel: stick left alone this long after a start
   double sideline_y_m = 0.55;          // go sideline: the corridor's distance from the centre line
+  // Get object is driven as a person drives a joystick: the hand's tremble is a slowly
+  // wandering offset of the stick (not a fresh jitter every tick), an axis pushed "full" is
+  // held against the stick's stop (where the tremble cannot add to it), and the reading
+  // goes through the joystick's dead zone (an axis left alone reads 0), as JoystickSource
+  // reads a real stick.
+  double hand_tremble_time_s = 0.5;  // how slowly the tremble wanders (its correlation time)
+  double stick_dead_zone = 0.1;      // JoystickParams::dead_zone_fraction's default
+  // Get object: where a run starts, as a trainer places the robot (Fig. 2a). Most runs walk
+  // up to the ball from different positions, placed roughly facing it; every
+  // turn_run_every-th run is placed close to the ball with it well off to a side, to show
+  // the turn on the spot. The trainer takes the sim's new start only when it is such a
+  // place (otherwise it asks for another at once; nothing of it is recorded).
+  // Get object: hands off the stick this long after a start, as a person who has just placed
+  // the robot takes up the joystick; the robot finds itself meanwhile (its pose belief is
+  // wrong for a moment after a start, and a ball it sees then is remembered in the wrong
+  // place, so what the trainer did would be recorded against where it is not).
+  double get_settle_s = 1.0;
+  // Get object's stick: the turn is full from get_full_turn_deg off; the walk is full up to
+  // get_walk_up_to_deg off and nothing from get_walk_none_deg; closer than get_near_m the walk
+  // is at most get_near_walk; the sidestep is get_strafe * sin(bearing).
+  double get_full_turn_deg = 70, get_walk_up_to_deg = 20, get_walk_none_deg = 75;
+  double get_near_m = 0, get_near_walk = 1.3;
+  double get_strafe = 0.7;
+  // get_step_policy (the default): the trainer of the session before (turn 1.2 per radian of
+  // bearing after a dead band, sidestep 0.6 sin(bearing)) walks full while the ball is less
+  // than about get_step_walk_deg off and slowly (0.2) beyond, the change spread over
+  // get_step_ramp_deg; closer than get_step_near_m it walks at 0.6. It turns to the ball and
+  // then walks, where the smooth stick above walks in a wide arc: with the ball held, the
+  // arc took test 1's R2 to the goal above the centre line, and R1 ended too close or behind.
+  bool get_step_policy = true;
+  double get_step_turn_scale = 1, get_step_walk_scale = 1, get_step_walk_deg = 28.65;
+  double get_step_near_m = 0, get_step_ramp_deg = 20;
+  bool choose_starts = true;  // false: drive whatever start comes (--play)
+  // Walk-ups 0.4-1.2 m from the ball with it up to 40 deg off: with the ball held, get goal
+  // starts about 1 m from the goal and 20-40 deg off it (test 1, test 2), and needs the turn
+  // there demonstrated, not a walk-straight case from the narrow approach path.
+  double walk_start_min_m = 0.4, walk_start_max_m = 1.2;
+  double walk_start_bearing_deg = 40;  // placed facing the ball within this
+  // Optional second zone of walk-up starts (0: none).
+  double walk_far_min_m = 0, walk_far_max_m = 0, walk_far_bearing_deg = 0;
+  int turn_run_every = 6;  // 0: never
+  double turn_start_min_m = 0.28, turn_start_max_m = 0.4;
+  double turn_start_min_bearing_deg = 50, turn_start_max_bearing_deg = 130;
   std::uint64_t seed = 1;
 };
 
@@ -61,6 +104,9 @@ class Demonstrator {
   // A new run began (the sim placed everything anew).
   void start_run(double stamp_s);
   Behavior behavior() const { return behavior_; }
+  // Starts the trainer turned down (get object, choose_starts), and runs begun.
+  int rejected_starts() const { return rejected_starts_; }
+  int runs() const { return runs_; }
 
  private:
   DemoCommand policy(const TruthSnapshot& seen);
@@ -72,7 +118,16 @@ class Demonstrator {
   FieldModel field_;
   DemonstratorParams params_;
   std::mt19937_64 rng_;
+  // Get object: the stick a person holds (see DemonstratorParams), read like a joystick.
+  DemoCommand joystick_reading(const DemoCommand& intended, double stamp_s);
+
   std::deque<TruthSnapshot> seen_;  // recent truth, newest last
+  double tremble_[3] = {0, 0, 0};   // get object: the hand's offset on each axis
+  double tremble_stamp_s_ = -1;     // when it was last moved on (< 0: never)
+  // Get object: whether this start is a place the trainer would put the robot for its run.
+  bool fits_start(const TruthSnapshot& first) const;
+  int runs_ = 0, rejected_starts_ = 0;
+  bool turn_run_ = false;  // this run is placed to show the turn on the spot
   double run_started_s_ = 0;
   bool run_finished_ = false;
   int sideline_side_ = 1;     // which sideline this run follows (+1 left, -1 right)
