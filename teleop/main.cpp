@@ -16,6 +16,7 @@
 
 #include "tacit/config.hpp"
 #include "tacit/contract/dds.hpp"
+#include "tacit/teleop/belief_by_tick.hpp"
 #include "tacit/teleop/demonstrator.hpp"
 #include "tacit/teleop/joystick_source.hpp"
 #include "tacit/teleop/keyboard_source.hpp"
@@ -265,10 +266,10 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
   // it can run that tick, so it never runs it: whether the robot's sample of it exists
   // depends on timing alone, and it is not recorded (nor any later one of that episode).
   std::optional<std::pair<std::uint32_t, std::uint64_t>> cut_at;
-  // The robot's latest belief (own pose, nearest opponent), for a trainer that acts on it.
-  std::optional<msg::TrainingSample> belief;
+  // The robot's beliefs (own pose, nearest opponent) by tick, for a trainer that acts on them.
+  teleop::BeliefByTick<msg::TrainingSample> beliefs;
   const auto record = [&](const msg::TrainingSample& s) {
-    belief = s;
+    beliefs.add(s.episode(), s.tick(), s);
     if (!cut_at || s.episode() != cut_at->first || s.tick() < cut_at->second) {
       recorder.on_sample(s);
     } else {
@@ -277,6 +278,79 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
   };
   Clock::time_point shutdown_at{};
   std::uint32_t request = 0;
+  // A truth waiting for the robot's belief of the tick before (trainer on the belief): in
+  // lockstep the sim runs no further tick until we answer this one, so none is lost meanwhile.
+  std::optional<msg::SimTruth> waiting;
+  Clock::time_point waiting_since{};
+  constexpr auto kMaxWaitForBelief = std::chrono::seconds(10);
+  const auto answer = [&](const msg::SimTruth& t) {
+    bool found = false;
+    teleop::TruthSnapshot snap = snapshot(t, o.robot, team, found);
+    if (!found) return;
+    if (o.sees != "truth") {
+      // What the robot believes instead of the truth (nothing before its first sample of
+      // the episode): its pose estimate, the opponent its world model holds, or both; of
+      // the tick before this truth's, always (see BeliefByTick).
+      const bool pose = o.sees != "belief_opponent", opponent = o.sees != "belief_pose";
+      const msg::TrainingSample* belief = beliefs.for_truth(t.episode(), t.tick());
+      const bool fresh = belief != nullptr;
+      if (pose && fresh) {
+        snap.trainee = {belief->pose().x(), belief->pose().y(), belief->pose().theta()};
+      }
+      if (opponent) {
+        snap.opponents.clear();
+        snap.opponent_holds_ball.clear();
+        if (fresh && belief->nearest_opponent().valid()) {
+          snap.opponents.push_back(
+              {belief->nearest_opponent().x(), belief->nearest_opponent().y(), 0.0});
+          snap.opponent_holds_ball.push_back(false);
+        }
+      }
+    }
+    if (t.episode() != episode) {
+      episode = t.episode();
+      demo.start_run(t.stamp());
+      reset_asked = false;
+      last_stamp = -1;
+    }
+    if (last_stamp >= 0) trained_s += t.stamp() - last_stamp;
+    last_stamp = t.stamp();
+    const teleop::DemoCommand c = demo.command(snap);
+    // Control requests go out before this tick's command, and the command only once the
+    // sim has acknowledged them: the robot answers the tick only with the command, so the
+    // sim has the request before it can run the tick (the two paths, direct and through
+    // the agent, do not keep order by themselves), and a seeded training run ends its runs
+    // (and itself) on the same ticks every time.
+    const auto delivered = [&] {
+      if (!control_out.flush(std::chrono::milliseconds(2000))) {
+        spdlog::warn("demonstrator: the sim has not acknowledged control request {} after 2 s",
+                     request);
+      }
+    };
+    if (demo.run_finished() && !reset_asked && !o.play) {
+      msg::SimControl reset;
+      reset.request_id(++request);
+      reset.command(msg::SIM_RESET);
+      reset.seed(reset_rng());
+      control_out.write(reset);
+      delivered();
+      cut_at = std::make_pair(t.episode(), t.tick());
+      reset_asked = true;
+    }
+    if (trained_s >= o.duration_s && !o.play) {
+      msg::SimControl stop;
+      stop.request_id(++request);
+      stop.command(msg::SIM_SHUTDOWN);
+      control_out.write(stop);
+      delivered();
+      shutdown_sent = true;
+      shutdown_at = Clock::now();
+      cut_at = std::make_pair(t.episode(), t.tick());
+      spdlog::info("demonstrator: {:.0f} s trained, stopping the sim", trained_s);
+    }
+    teleop_out.write(teleop_command(o.robot, o.behavior, ++seq, t.tick(), t.stamp(), true,
+                                    c.forward, c.strafe, c.turn, c.action));
+  };
   while (!contract::shutdown_requested() && !finished) {
     waiter.wait(std::chrono::milliseconds(100));
     samples->take(record);
@@ -285,71 +359,24 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
     });
     truth->take([&](const msg::SimTruth& t) {
       if (t.episode() == msg::WARM_UP_EPISODE || shutdown_sent) return;
-      bool found = false;
-      teleop::TruthSnapshot snap = snapshot(t, o.robot, team, found);
-      if (!found) return;
-      if (o.sees != "truth") {
-        // What the robot believes instead of the truth (nothing before its first sample of
-        // the episode): its pose estimate, the opponent its world model holds, or both.
-        const bool pose = o.sees != "belief_opponent", opponent = o.sees != "belief_pose";
-        const bool fresh = belief && belief->episode() == t.episode();
-        if (pose && fresh) {
-          snap.trainee = {belief->pose().x(), belief->pose().y(), belief->pose().theta()};
-        }
-        if (opponent) {
-          snap.opponents.clear();
-          snap.opponent_holds_ball.clear();
-          if (fresh && belief->nearest_opponent().valid()) {
-            snap.opponents.push_back(
-                {belief->nearest_opponent().x(), belief->nearest_opponent().y(), 0.0});
-            snap.opponent_holds_ball.push_back(false);
-          }
-        }
-      }
-      if (t.episode() != episode) {
-        episode = t.episode();
-        demo.start_run(t.stamp());
-        reset_asked = false;
-        last_stamp = -1;
-      }
-      if (last_stamp >= 0) trained_s += t.stamp() - last_stamp;
-      last_stamp = t.stamp();
-      const teleop::DemoCommand c = demo.command(snap);
-      // Control requests go out before this tick's command, and the command only once the
-      // sim has acknowledged them: the robot answers the tick only with the command, so the
-      // sim has the request before it can run the tick (the two paths, direct and through
-      // the agent, do not keep order by themselves), and a seeded training run ends its runs
-      // (and itself) on the same ticks every time.
-      const auto delivered = [&] {
-        if (!control_out.flush(std::chrono::milliseconds(2000))) {
-          spdlog::warn("demonstrator: the sim has not acknowledged control request {} after 2 s",
-                       request);
-        }
-      };
-      if (demo.run_finished() && !reset_asked && !o.play) {
-        msg::SimControl reset;
-        reset.request_id(++request);
-        reset.command(msg::SIM_RESET);
-        reset.seed(reset_rng());
-        control_out.write(reset);
-        delivered();
-        cut_at = std::make_pair(t.episode(), t.tick());
-        reset_asked = true;
-      }
-      if (trained_s >= o.duration_s && !o.play) {
-        msg::SimControl stop;
-        stop.request_id(++request);
-        stop.command(msg::SIM_SHUTDOWN);
-        control_out.write(stop);
-        delivered();
-        shutdown_sent = true;
-        shutdown_at = Clock::now();
-        cut_at = std::make_pair(t.episode(), t.tick());
-        spdlog::info("demonstrator: {:.0f} s trained, stopping the sim", trained_s);
-      }
-      teleop_out.write(teleop_command(o.robot, o.behavior, ++seq, t.tick(), t.stamp(), true,
-                                      c.forward, c.strafe, c.turn, c.action));
+      if (waiting)
+        spdlog::warn("demonstrator: truth of tick {} replaced unanswered", waiting->tick());
+      waiting = t;
+      waiting_since = Clock::now();
     });
+    if (waiting && !shutdown_sent) {
+      const bool ready =
+          o.sees == "truth" || beliefs.ready(waiting->episode(), waiting->tick(), seq > 0);
+      if (!ready && Clock::now() - waiting_since > kMaxWaitForBelief) {
+        spdlog::warn("demonstrator: no belief of tick {} after {} s: acting without it",
+                     waiting->tick() - 1, kMaxWaitForBelief.count());
+      }
+      if (ready || Clock::now() - waiting_since > kMaxWaitForBelief) {
+        const msg::SimTruth t = *waiting;
+        waiting.reset();
+        answer(t);
+      }
+    }
     if (shutdown_sent && Clock::now() - shutdown_at > std::chrono::seconds(5)) break;
   }
   samples->take(record);
