@@ -13,6 +13,7 @@
 #include <map>
 #include <optional>
 #include <random>
+#include <thread>
 
 #include "tacit/config.hpp"
 #include "tacit/contract/dds.hpp"
@@ -347,6 +348,12 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
       shutdown_at = Clock::now();
       cut_at = std::make_pair(t.episode(), t.tick());
       spdlog::info("demonstrator: {:.0f} s trained, stopping the sim", trained_s);
+    }
+    // The first command only once the robot's reader is matched: a command written before
+    // (volatile) is lost, the robot then waits 10 s and goes on without it, and the run is not
+    // the same as one where it came.
+    for (int i = 0; seq == 0 && teleop_out.matched() == 0 && i < 500; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     teleop_out.write(teleop_command(o.robot, o.behavior, ++seq, t.tick(), t.stamp(), true,
                                     c.forward, c.strafe, c.turn, c.action));
