@@ -112,6 +112,9 @@ int run(const std::string& scenario_path, int episodes, std::uint64_t seed,
   // command and the behaviours behind it, with weights and case ids.
   std::FILE* status_trace = nullptr;
   decltype(participant.reader(topics::kAgentStatus)) statuses;
+  // And each robot's shared estimate in trace.csv (object est_<id>; holding_ball its
+  // has_ball) with the ball it believes in (object ball_<id>), beside the truth.
+  decltype(participant.reader(topics::kTeamPose)) poses;
   if (trace) {
     const std::string status_path = trace_path + ".status.csv";
     status_trace = std::fopen(status_path.c_str(), "w");
@@ -123,6 +126,7 @@ int run(const std::string& scenario_path, int episodes, std::uint64_t seed,
                status_trace);
     std::fputs("episode,stamp_s,robot,forward,strafe,turn,action,behaviors\n", status_trace);
     statuses = participant.reader(topics::kAgentStatus);
+    poses = participant.reader(topics::kTeamPose);
   }
   contract::DataWaiter waiter;
   waiter.attach(*game);
@@ -193,6 +197,18 @@ int run(const std::string& scenario_path, int episodes, std::uint64_t seed,
         last_frame = to_frame(t);
         for (auto& j : parallel) j.on_frame(last_frame);
       });
+      if (poses) {
+        poses->take([&](const msg::PoseEstimate& p) {
+          if (!running) return;
+          fmt::print(trace, "{},{:.2f},est_{},{:.4f},{:.4f},{:.1f},{:d}\n", k, p.stamp(),
+                     p.robot_id(), p.pose().x(), p.pose().y(),
+                     p.pose().theta() * 180 / 3.14159265358979, p.has_ball() ? 1 : 0);
+          if (p.ball_seen()) {
+            fmt::print(trace, "{},{:.2f},ball_{},{:.4f},{:.4f},,\n", k, p.stamp(), p.robot_id(),
+                       p.ball_x(), p.ball_y());
+          }
+        });
+      }
       if (statuses) {
         statuses->take([&](const msg::AgentStatus& st) {
           if (!running) return;

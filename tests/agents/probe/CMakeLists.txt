@@ -2,3 +2,8 @@
 add_executable(defend_probe defend_probe.cpp)
 target_link_libraries(defend_probe PRIVATE tacit_agent_core tacit_sim tacit_eval_report
                                            tacit_demonstrator CLI11::CLI11)
+# A diagnostic (not a test): test 2 in-process, each robot's landmarks and objects from the
+# sim's detections or its camera, with each robot's belief errors.
+add_executable(test2_probe test2_probe.cpp)
+target_link_libraries(test2_probe PRIVATE tacit_agent_core tacit_sim tacit_camera tacit_perception
+                                          CLI11::CLI11)

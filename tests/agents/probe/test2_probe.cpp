@@ -1,0 +1,252 @@
+// test2_probe: a DDS-free, in-process stand-in for `deploy/tacit eval` on test 2 (sim World +
+// one AgentCore per robot, the lockstep bridge's tick order, teammates' poses from the
+// previous tick), where each robot's landmarks and objects come from either the sim's
+// ready-made detections or its rendered camera image through the agent's detector, chosen
+// per robot and per channel. It measures what each robot's world model believes against the
+// truth (pose, ball, opponents: missed, misplaced, ghosts), to tell which part of camera
+// sensing costs test 2 its goals. A diagnostic, not a test: figures that count are the real
+// eval's.
+//
+//   test2_probe --scenario deploy/scenarios/test2.yaml --episodes 100 --seed 1
+//               [--camera-landmarks r1,r2,r3] [--camera-objects r1,r2,r3] [-v]
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "tacit/agent/agent_core.hpp"
+#include "tacit/camera/renderer.hpp"
+#include "tacit/perception/detector.hpp"
+#include "tacit/sim/scenario.hpp"
+#include "tacit/sim/world.hpp"
+
+using namespace tacit;
+
+namespace {
+
+struct Tally {
+  long ticks = 0;
+  double pose_err = 0;
+  long pose_far = 0;  // > 0.3 m
+  long ball_ticks = 0, ball_unknown = 0, ball_far = 0;
+  double ball_err = 0;
+  long opp_ticks = 0, opp_missed = 0, opp_far = 0, ghost = 0, near_missed = 0, near_ticks = 0;
+  long ghost_near = 0;  // a believed opponent within 0.5 m where no robot is (ghost in the way)
+  void print(const char* who) const {
+    std::printf(
+        "%-4s ticks %7ld pose_err %.1f cm (>30cm %.3f) | ball unknown %.3f err %.1f cm (>30cm "
+        "%.3f) | opp: missed %.3f misplaced(>0.3m) %.3f ghost %.3f ghost<0.5m %.4f | robot<0.6m "
+        "missed %.3f (%ld ticks)\n",
+        who, ticks, 100 * pose_err / ticks, double(pose_far) / ticks,
+        double(ball_unknown) / std::max(1L, ball_ticks),
+        100 * ball_err / std::max(1L, ball_ticks - ball_unknown),
+        double(ball_far) / std::max(1L, ball_ticks - ball_unknown),
+        double(opp_missed) / std::max(1L, opp_ticks), double(opp_far) / std::max(1L, opp_ticks),
+        double(ghost) / std::max(1L, opp_ticks), double(ghost_near) / std::max(1L, opp_ticks),
+        double(near_missed) / std::max(1L, near_ticks), near_ticks);
+  }
+};
+
+std::set<std::string> split(const std::string& s) {
+  std::set<std::string> out;
+  std::size_t a = 0;
+  while (a <= s.size()) {
+    const std::size_t b = s.find(',', a);
+    const std::string x = s.substr(a, b == std::string::npos ? std::string::npos : b - a);
+    if (!x.empty()) out.insert(x);
+    if (b == std::string::npos) break;
+    a = b + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"test2_probe"};
+  std::string scenario_path, cam_lm = "r1,r2,r3", cam_obj = "r1,r2,r3";
+  int episodes = 100, first = 0;
+  long long seed = 1;
+  bool verbose = false;
+  app.add_option("--scenario", scenario_path)->required();
+  app.add_option("--episodes", episodes);
+  app.add_option("--first", first, "first episode index");
+  app.add_option("--seed", seed);
+  app.add_option("--camera-landmarks", cam_lm, "robots whose landmarks come from the camera");
+  app.add_option("--camera-objects", cam_obj, "robots whose ball/robots come from the camera");
+  app.add_flag("-v", verbose);
+  CLI11_PARSE(app, argc, argv);
+  const std::set<std::string> lm_cam = split(cam_lm), obj_cam = split(cam_obj);
+
+  const sim::Scenario scenario = sim::Scenario::load(scenario_path);
+  const FieldModel sim_field = FieldModel::standard();
+  sim::World world(sim_field, scenario);
+  const FieldModel field = perception::with_goal_posts(FieldModel::standard());
+  const CameraModel cam = CameraModel::ers7();
+  camera::CameraRenderer renderer(sim_field, cam,
+                                  camera::CameraNoise{scenario.camera.pixel_noise,
+                                                      scenario.camera.exposure_s});
+  perception::Detector detector(field, cam,
+                                perception::ColourTable::load_file(
+                                    perception::ColourTable::shipped()));
+  perception::Detections det;
+  cv::Mat image;
+  const std::size_t n = scenario.robots.size();
+  std::vector<std::unique_ptr<agent::AgentCore>> cores;
+  for (const auto& r : scenario.robots) {
+    cores.push_back(std::make_unique<agent::AgentCore>(r.id, r.team, field,
+                                                       agent::AgentConfig::load(r.config)));
+  }
+  std::vector<Tally> tally(n);
+  int goals = 0;
+  for (int k = first; k < first + episodes; ++k) {
+    const std::uint64_t es =
+        sim::episode_seed(static_cast<std::uint64_t>(seed), static_cast<std::uint32_t>(k));
+    world.reset_episode(es);
+    for (auto& c : cores) c->start_episode(es);
+    std::vector<double> prev_pan(n, 0.0);
+    struct Shared {
+      bool valid = false;
+      world_model::Teammate mate;
+      std::optional<world_model::BallBelief> ball;
+    };
+    std::vector<Shared> shared(n);
+    sim::EpisodeOutcome outcome = sim::EpisodeOutcome::kRunning;
+    std::uint64_t tick = 0;
+    while (outcome == sim::EpisodeOutcome::kRunning) {
+      const double stamp = static_cast<double>(tick) * scenario.control_period_s;
+      std::vector<Shared> next(n);
+      std::vector<sim::Command> cmds(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const sim::SensingFrame f = world.sense(i);
+        agent::Perception p;
+        p.stamp_s = stamp;
+        p.odometry = f.odometry;
+        p.holding_ball = f.holding_ball;
+        const std::string& id = scenario.robots[i].id;
+        const bool cl = lm_cam.count(id) > 0, co = obj_cam.count(id) > 0;
+        if (cl || co) {
+          std::vector<camera::SceneRobot> others;
+          for (std::size_t j = 0; j < n; ++j)
+            if (j != i) others.push_back({world.robot_pose(j), scenario.robots[j].team});
+          camera::CameraScene scene;
+          scene.viewer = world.robot_pose(i);
+          scene.head_pan_rad = f.head_pan_rad;
+          scene.yaw_rate_radps =
+              (f.odometry.theta + wrap_angle(f.head_pan_rad - prev_pan[i])) /
+              scenario.control_period_s;
+          scene.others = others;
+          scene.ball = world.ball_position();
+          scene.frame_seed = es + tick * n + i;
+          renderer.render(scene, image);
+          detector.detect(image, f.head_pan_rad, det);
+        }
+        prev_pan[i] = f.head_pan_rad;
+        if (cl) {
+          p.landmarks = det.landmarks;
+        } else {
+          for (std::size_t m = 0; m < f.landmark_count; ++m)
+            p.landmarks.push_back(
+                {f.landmarks[m].landmark_id, f.landmarks[m].range_m, f.landmarks[m].bearing_rad});
+        }
+        if (co) {
+          p.objects = det.objects;
+        } else {
+          for (std::size_t m = 0; m < f.object_count; ++m)
+            p.objects.push_back({f.objects[m].kind == sim::ObjectKind::kBall, f.objects[m].team,
+                                 f.objects[m].bearing_rad, f.objects[m].range_m});
+        }
+        auto& core = *cores[i];
+        for (std::size_t j = 0; j < n; ++j) {
+          if (j == i || !shared[j].valid || scenario.robots[j].team != scenario.robots[i].team)
+            continue;
+          core.world().update_teammate(shared[j].mate, shared[j].ball);
+        }
+        const arbiter::Decision d = core.step(p);
+        cmds[i] = {d.forward, d.strafe, d.turn, static_cast<sim::Action>(d.action)};
+        const auto& wm = core.world();
+        next[i].valid = true;
+        next[i].mate.id = id;
+        next[i].mate.pose = wm.self_pose();
+        next[i].mate.position_sigma_m = wm.self_sigma_m();
+        next[i].mate.has_ball = wm.holding_ball();
+        next[i].mate.stamp_s = stamp;
+        if (wm.ball()) next[i].ball = world_model::BallBelief{wm.ball()->position, wm.ball()->stamp_s, false};
+
+        // Belief against truth.
+        Tally& t = tally[i];
+        const Pose2 truth = world.robot_pose(i);
+        ++t.ticks;
+        const double pe = (truth.position() - wm.self_pose().position()).norm();
+        t.pose_err += pe;
+        t.pose_far += pe > 0.3;
+        if (!f.holding_ball) {
+          ++t.ball_ticks;
+          if (!wm.ball()) {
+            ++t.ball_unknown;
+          } else {
+            const double be = (wm.ball()->position - world.ball_position()).norm();
+            t.ball_err += be;
+            t.ball_far += be > 0.3;
+          }
+        }
+        // Opponents: each true opponent, the nearest belief (field frame); each belief, the
+        // nearest true robot of any team.
+        for (std::size_t j = 0; j < n; ++j) {
+          if (scenario.robots[j].team == scenario.robots[i].team) continue;
+          ++t.opp_ticks;
+          const Vec2 o = world.robot_pose(j).position();
+          double best = 1e9;
+          for (const auto& b : wm.opponents()) best = std::min(best, (b.position - o).norm());
+          if (best > 1e8) ++t.opp_missed;
+          else if (best > 0.3) ++t.opp_far;
+          if ((o - truth.position()).norm() < 0.6) {
+            ++t.near_ticks;
+            if (best > 0.3) ++t.near_missed;
+          }
+        }
+        bool ghost = false, ghost_near = false;
+        for (const auto& b : wm.opponents()) {
+          double best = 1e9;
+          for (std::size_t j = 0; j < n; ++j)
+            if (j != i) best = std::min(best, (b.position - world.robot_pose(j).position()).norm());
+          if (best > 0.35) {
+            ghost = true;
+            if ((b.position - wm.self_pose().position()).norm() < 0.5) ghost_near = true;
+          }
+        }
+        t.ghost += ghost;
+        t.ghost_near += ghost_near;
+        if (verbose && ghost_near) {
+          std::printf("  ep %d t=%.1f %s ghost near: self(%.2f,%.2f) est(%.2f,%.2f)", k, stamp,
+                      id.c_str(), truth.x, truth.y, wm.self_pose().x, wm.self_pose().y);
+          for (const auto& b : wm.opponents())
+            std::printf(" opp(%.2f,%.2f age %.1f)", b.position.x, b.position.y,
+                        stamp - b.stamp_s);
+          for (std::size_t j = 0; j < n; ++j)
+            if (j != i)
+              std::printf(" %s(%.2f,%.2f)", scenario.robots[j].id.c_str(),
+                          world.robot_pose(j).x, world.robot_pose(j).y);
+          std::printf("\n");
+        }
+      }
+      for (std::size_t i = 0; i < n; ++i) world.set_command(i, cmds[i]);
+      shared = next;
+      outcome = world.tick();
+      ++tick;
+    }
+    goals += outcome == sim::EpisodeOutcome::kGoalFor;
+    if (verbose)
+      std::printf("episode %d: %s t=%.1f\n", k,
+                  outcome == sim::EpisodeOutcome::kGoalFor ? "goal" : "no goal",
+                  world.episode_time_s());
+  }
+  std::printf("camera landmarks {%s} objects {%s}: goals %d/%d = %.3f\n", cam_lm.c_str(),
+              cam_obj.c_str(), goals, episodes, double(goals) / episodes);
+  for (std::size_t i = 0; i < n; ++i) tally[i].print(scenario.robots[i].id.c_str());
+  return 0;
+}
