@@ -36,6 +36,9 @@ struct Tally {
   double ball_err = 0;
   long opp_ticks = 0, opp_missed = 0, opp_far = 0, ghost = 0, near_missed = 0, near_ticks = 0;
   long ghost_near = 0;  // a believed opponent within 0.5 m where no robot is (ghost in the way)
+  // Ticks the avoid collision stop (nearest robot) or avoid object took control, and of
+  // those the ones with no robot truly within 0.45 m (0.6 m for avoid object).
+  long stop = 0, stop_false = 0, avoid = 0, avoid_false = 0;
   void print(const char* who) const {
     std::printf(
         "%-4s ticks %7ld pose_err %.1f cm (>30cm %.3f) | ball unknown %.3f err %.1f cm (>30cm "
@@ -48,6 +51,10 @@ struct Tally {
         double(opp_missed) / std::max(1L, opp_ticks), double(opp_far) / std::max(1L, opp_ticks),
         double(ghost) / std::max(1L, opp_ticks), double(ghost_near) / std::max(1L, opp_ticks),
         double(near_missed) / std::max(1L, near_ticks), near_ticks);
+    std::printf("     avoid_collision(robot) %.3f of ticks, %.3f of them no robot within 0.45 m | "
+                "avoid_object %.3f, %.3f of them no robot within 0.6 m\n",
+                double(stop) / ticks, double(stop_false) / std::max(1L, stop),
+                double(avoid) / ticks, double(avoid_false) / std::max(1L, avoid));
   }
 };
 
@@ -71,7 +78,8 @@ int main(int argc, char** argv) {
   std::string scenario_path, cam_lm = "r1,r2,r3", cam_obj = "r1,r2,r3";
   int episodes = 100, first = 0;
   long long seed = 1;
-  bool verbose = false;
+  bool verbose = false, no_view = false;
+  app.add_flag("--no-view", no_view, "the world model is not told where the camera looked");
   app.add_option("--scenario", scenario_path)->required();
   app.add_option("--episodes", episodes);
   app.add_option("--first", first, "first episode index");
@@ -127,6 +135,7 @@ int main(int argc, char** argv) {
         p.stamp_s = stamp;
         p.odometry = f.odometry;
         p.holding_ball = f.holding_ball;
+        if (!no_view) p.head_pan_rad = f.head_pan_rad;
         const std::string& id = scenario.robots[i].id;
         const bool cl = lm_cam.count(id) > 0, co = obj_cam.count(id) > 0;
         if (cl || co) {
@@ -180,6 +189,23 @@ int main(int argc, char** argv) {
         // Belief against truth.
         Tally& t = tally[i];
         const Pose2 truth = world.robot_pose(i);
+        double nearest_robot = 1e9;
+        for (std::size_t j = 0; j < n; ++j)
+          if (j != i)
+            nearest_robot =
+                std::min(nearest_robot, (world.robot_pose(j).position() - truth.position()).norm());
+        for (std::size_t a = 0; a < d.activation_count; ++a) {
+          const std::string name(d.activations[a].name);
+          const std::string obj(d.activations[a].bound_object);
+          if (name == "avoid_collision" && obj == "nearest_robot") {
+            ++t.stop;
+            t.stop_false += nearest_robot > 0.45;
+          }
+          if (name == "avoid_object") {
+            ++t.avoid;
+            t.avoid_false += nearest_robot > 0.6;
+          }
+        }
         ++t.ticks;
         const double pe = (truth.position() - wm.self_pose().position()).norm();
         t.pose_err += pe;
