@@ -39,6 +39,10 @@ struct Tally {
   // Ticks the avoid collision stop (nearest robot) or avoid object took control, and of
   // those the ones with no robot truly within 0.45 m (0.6 m for avoid object).
   long stop = 0, stop_false = 0, avoid = 0, avoid_false = 0;
+  // Ghost beliefs: refreshed this period (a sighting placed there) or remembered; of the
+  // fresh ones, those the truth's pose would have placed on a robot (own pose error) and
+  // the rest (the sighting itself is wrong: perception).
+  long ghost_fresh = 0, ghost_old = 0, ghost_fresh_pose = 0, ghost_fresh_perception = 0;
   void print(const char* who) const {
     std::printf(
         "%-4s ticks %7ld pose_err %.1f cm (>30cm %.3f) | ball unknown %.3f err %.1f cm (>30cm "
@@ -55,6 +59,10 @@ struct Tally {
                 "avoid_object %.3f, %.3f of them no robot within 0.6 m\n",
                 double(stop) / ticks, double(stop_false) / std::max(1L, stop),
                 double(avoid) / ticks, double(avoid_false) / std::max(1L, avoid));
+    std::printf("     ghost beliefs per tick: remembered %.3f fresh %.3f (own pose %.3f, the sighting "
+                "%.3f)\n",
+                double(ghost_old) / ticks, double(ghost_fresh) / ticks,
+                double(ghost_fresh_pose) / ticks, double(ghost_fresh_perception) / ticks);
   }
 };
 
@@ -110,6 +118,7 @@ int main(int argc, char** argv) {
                                                        agent::AgentConfig::load(r.config)));
   }
   std::vector<Tally> tally(n);
+  int dumped = 0;
   int goals = 0;
   for (int k = first; k < first + episodes; ++k) {
     const std::uint64_t es =
@@ -242,6 +251,51 @@ int main(int argc, char** argv) {
             if (j != i) best = std::min(best, (b.position - world.robot_pose(j).position()).norm());
           if (best > 0.35) {
             ghost = true;
+            if (b.stamp_s >= stamp) {
+              ++t.ghost_fresh;
+              const Vec2 seen = truth.to_world(wm.self_pose().to_local(b.position));
+              double best_seen = 1e9;
+              for (std::size_t j = 0; j < n; ++j)
+                if (j != i)
+                  best_seen = std::min(best_seen, (seen - world.robot_pose(j).position()).norm());
+              ++(best_seen < 0.35 ? t.ghost_fresh_pose : t.ghost_fresh_perception);
+              if (verbose && best_seen >= 0.35) {
+                const Polar sp = polar_from(truth, seen);
+                std::printf("  ep %d t=%.1f %s pan %.2f false sighting r %.2f b %.2f;", k, stamp,
+                            id.c_str(), f.head_pan_rad, sp.range, sp.bearing);
+                for (std::size_t j = 0; j < n; ++j) {
+                  if (j == i) continue;
+                  const Polar q = polar_from(truth, world.robot_pose(j).position());
+                  std::printf(" %s r %.2f b %.2f th %.0f;", scenario.robots[j].id.c_str(), q.range,
+                              q.bearing, wrap_angle(world.robot_pose(j).theta - truth.theta) * 57.3);
+                }
+                const Polar bq = polar_from(truth, world.ball_position());
+                std::printf(" ball r %.2f b %.2f holder %d\n", bq.range, bq.bearing,
+                            world.ball_holder());
+                if (dumped < 12 && !image.empty() && (lm_cam.count(id) || obj_cam.count(id))) {
+                  const std::string path = "/tmp/camera/ghost_" + std::to_string(dumped++) + ".ppm";
+                  if (std::FILE* out = std::fopen(path.c_str(), "wb")) {
+                    std::fprintf(out, "P6 %d %d 255\n", image.cols, image.rows);
+                    for (int v = 0; v < image.rows; ++v)
+                      for (int u = 0; u < image.cols; ++u) {
+                        const auto px = image.at<cv::Vec3b>(v, u);
+                        const unsigned char rgb[3] = {px[2], px[1], px[0]};
+                        std::fwrite(rgb, 1, 3, out);
+                      }
+                    std::fclose(out);
+                  }
+                  std::printf("    %s:", path.c_str());
+                  for (const auto& sg : det.sightings)
+                    if (sg.kind == perception::Sighting::Kind::kRobot)
+                      std::printf(" robot team %d box(%d,%d %dx%d) r %.2f b %.2f;", int(sg.team),
+                                  sg.box.x, sg.box.y, sg.box.width, sg.box.height, sg.range_m,
+                                  sg.bearing_rad);
+                  std::printf("\n");
+                }
+              }
+            } else {
+              ++t.ghost_old;
+            }
             if ((b.position - wm.self_pose().position()).norm() < 0.5) ghost_near = true;
           }
         }

@@ -244,6 +244,41 @@ void Detector::find_robots(double pan, Detections& out) {
       last_top = top_of[u];
       if (bottom_of[u] != kUnknown) last_bottom = bottom_of[u];
     }
+    // A body's edges lean in the image (the camera looks down: upright edges converge below),
+    // so beside a near robot a few columns show only its top corners (carpet under them) or
+    // only its lower part: a stretch whose rows fit no robot standing on the carpet. Its
+    // bottom row puts it at one range, its top row at another; taken whole (panel_range) it
+    // is a small robot far away, a ghost. Such a stretch is part of the body it touches (it
+    // joins the one nearest in rows, which keeps its own rows), or nothing.
+    auto fits_a_robot = [&](const Stretch& s) {
+      if (s.bottom == kUnknown || s.top <= 0 || s.bottom + 1 >= rows) return true;  // cut: unknown
+      const double uc = 0.5 * (s.a + s.b + 1);
+      const double tb = std::tan(camera_.elevation(uc, s.bottom + 1));
+      if (tb > -1e-6) return true;
+      const double r = z_bottom / tb;  // from its bottom alone
+      const double az = camera_.azimuth(uc, s.bottom + 1);
+      const auto top = camera_.project({r * std::cos(az), r * std::sin(az), z_top});
+      if (!top) return true;
+      const double span = s.bottom + 1 - s.top;
+      return std::abs(top->y - s.top) <= 3.0 + 0.25 * span;
+    };
+    for (std::size_t i = 0; i < st.size();) {
+      if (fits_a_robot(st[i])) {
+        ++i;
+        continue;
+      }
+      const bool has_l = i > 0 && st[i - 1].b + 1 >= st[i].a;
+      const bool has_r = i + 1 < st.size() && st[i + 1].a <= st[i].b + 1;
+      if (has_l || has_r) {
+        const bool left = has_l && (!has_r || std::abs(st[i - 1].top - st[i].top) <=
+                                                  std::abs(st[i + 1].top - st[i].top));
+        Stretch& n = left ? st[i - 1] : st[i + 1];
+        n.a = std::min(n.a, st[i].a);
+        n.b = std::max(n.b, st[i].b);
+      }
+      st.erase(st.begin() + static_cast<std::ptrdiff_t>(i));
+      i = 0;
+    }
     // Slivers, too narrow for a robot at their range (the smeared ends of a body, a robot
     // all but hidden), join the neighbour they are closest to in rows.
     auto range_of = [&](const Stretch& s) {

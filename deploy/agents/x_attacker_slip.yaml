@@ -1,0 +1,31 @@
+# Test 2 (sec. IV), attackers R1 and R2: five conditional learnt behaviours.
+#  i)   avoid object (nearest robot), taking control while a robot is in the way
+#  ii)  move in parallel (nearest teammate) without the ball and not closest to it
+#  iii) get object (ball) without the ball when closest to it (or searching for it, unseen)
+#  iv)  go sideline when holding the ball
+#  v)   get object (enemy goal) holding the ball within 1 m of the goal, weighted 10:1 over
+#       go sideline so the robot turns in to the goal instead of into the corner
+# plus the analytical avoid collision (stop; holding the ball, pass to the nearest teammate;
+# holding it against a wall, walk back off it turning as proposed: a ball pressed into a corner
+# or beside a post otherwise stays there, the robot unable to turn).
+# Holding the ball, the robot watches for opponents in a wider cone (ball_cone_rad 1.3 rad
+# around its motion instead of 0.8): a defender closing in from the side, or one the holder is
+# turning into, stops it before its body strips the ball off the holder's nose.
+# (avoid_collision's ball_reach_m, 0 here, makes a ball holder look further ahead: against a
+# defender that goes for the ball 0.35 m helps, against this one it costs goals; see README.)
+controller: arbiter
+behaviors:
+  avoid: {name: avoid_object, casebase: casebases/avoid_object.csv, bind: {object: nearest_robot}}
+  parallel: {name: move_in_parallel, casebase: casebases/move_in_parallel.csv, bind: {object: nearest_teammate}}
+  get_ball: {name: get_object, casebase: casebases/get_object.csv, bind: {object: ball}}
+  sideline: {name: go_sideline, casebase: casebases/go_sideline.csv}
+  get_goal: {name: get_object, casebase: casebases/get_object.csv, bind: {object: enemy_goal}}
+layers:
+  - override: {behavior: avoid, when: "obstacle_ahead(0.5)"}
+  - parallel:
+      - {behavior: parallel, when: "not has_ball and ball_known and not closest_to_ball"}
+      - {behavior: get_ball, when: "not has_ball and (closest_to_ball or not ball_known)"}
+      - {behavior: sideline, when: "has_ball"}
+      - {behavior: get_goal, when: "has_ball and goal_within(1.0)", weight: 10}
+avoid_collision: {enabled: true, ball_cone_rad: 1.3, wall_clearance_m: 0.05, wall_back: 0.3, wall_pass: false}
+localization: {odom_slip_fraction: 0.5, odom_slip_min_scale: -1.0, odom_slip_contact_m: 0.4}
