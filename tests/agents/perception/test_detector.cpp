@@ -276,6 +276,37 @@ TEST(Detector, ARobotHoldingTheBallIsOneRobot) {
   }
 }
 
+// A robot close by (0.25-0.6 m, as in a tackle) at any bearing across the view and just
+// beyond its sides, turned any way, with the head turning: each robot reported stands where
+// the robot is (within 0.15 m + 25 % of its range). Its body's upright edges lean in the
+// image (the camera looks down), so the columns beside it show only its top corners or only
+// its lower part: those once made a small robot 2-4 m away, a ghost in the world model.
+TEST(Detector, ANearRobotIsNeverTakenForAFarOne) {
+  Rig rig;
+  const Pose2 pose{-0.3, 0.0, 0.0};
+  const double half_fov = 0.5 * rig.cam.hfov_rad;
+  int scenes = 0, reported = 0;
+  for (double dist : {0.25, 0.32, 0.4, 0.5, 0.6}) {
+    for (double b = -half_fov - 0.4; b <= half_fov + 0.4; b += 0.08) {
+      for (double heading : {0.0, 0.7, 1.6, 2.5}) {
+        const Pose2 other{pose.x + dist * std::cos(b), pose.y + dist * std::sin(b), heading};
+        const Detections d =
+            rig.look(pose, 0.0, std::nullopt, {{other, Team::kYellow}}, 1.5, ++scenes);
+        for (const auto& o : d.objects) {
+          if (o.is_ball) continue;
+          ++reported;
+          const Vec2 at = pose.to_world(
+              {o.range_m * std::cos(o.bearing_rad), o.range_m * std::sin(o.bearing_rad)});
+          EXPECT_LT((at - other.position()).norm(), 0.15 + 0.25 * dist)
+              << "robot at " << dist << " m, bearing " << b << ", heading " << heading
+              << ": reported at range " << o.range_m << " bearing " << o.bearing_rad;
+        }
+      }
+    }
+  }
+  EXPECT_GT(reported, scenes / 2);  // most of them are seen at all
+}
+
 TEST(Detector, IgnoresImagesOfTheWrongSize) {
   Rig rig;
   Detections d;

@@ -55,14 +55,16 @@ struct Tally {
         double(opp_missed) / std::max(1L, opp_ticks), double(opp_far) / std::max(1L, opp_ticks),
         double(ghost) / std::max(1L, opp_ticks), double(ghost_near) / std::max(1L, opp_ticks),
         double(near_missed) / std::max(1L, near_ticks), near_ticks);
-    std::printf("     avoid_collision(robot) %.3f of ticks, %.3f of them no robot within 0.45 m | "
-                "avoid_object %.3f, %.3f of them no robot within 0.6 m\n",
-                double(stop) / ticks, double(stop_false) / std::max(1L, stop),
-                double(avoid) / ticks, double(avoid_false) / std::max(1L, avoid));
-    std::printf("     ghost beliefs per tick: remembered %.3f fresh %.3f (own pose %.3f, the sighting "
-                "%.3f)\n",
-                double(ghost_old) / ticks, double(ghost_fresh) / ticks,
-                double(ghost_fresh_pose) / ticks, double(ghost_fresh_perception) / ticks);
+    std::printf(
+        "     avoid_collision(robot) %.3f of ticks, %.3f of them no robot within 0.45 m | "
+        "avoid_object %.3f, %.3f of them no robot within 0.6 m\n",
+        double(stop) / ticks, double(stop_false) / std::max(1L, stop), double(avoid) / ticks,
+        double(avoid_false) / std::max(1L, avoid));
+    std::printf(
+        "     ghost beliefs per tick: remembered %.3f fresh %.3f (own pose %.3f, the sighting "
+        "%.3f)\n",
+        double(ghost_old) / ticks, double(ghost_fresh) / ticks, double(ghost_fresh_pose) / ticks,
+        double(ghost_fresh_perception) / ticks);
   }
 };
 
@@ -103,12 +105,10 @@ int main(int argc, char** argv) {
   sim::World world(sim_field, scenario);
   const FieldModel field = perception::with_goal_posts(FieldModel::standard());
   const CameraModel cam = CameraModel::ers7();
-  camera::CameraRenderer renderer(sim_field, cam,
-                                  camera::CameraNoise{scenario.camera.pixel_noise,
-                                                      scenario.camera.exposure_s});
-  perception::Detector detector(field, cam,
-                                perception::ColourTable::load_file(
-                                    perception::ColourTable::shipped()));
+  camera::CameraRenderer renderer(
+      sim_field, cam, camera::CameraNoise{scenario.camera.pixel_noise, scenario.camera.exposure_s});
+  perception::Detector detector(
+      field, cam, perception::ColourTable::load_file(perception::ColourTable::shipped()));
   perception::Detections det;
   cv::Mat image;
   const std::size_t n = scenario.robots.size();
@@ -154,9 +154,8 @@ int main(int argc, char** argv) {
           camera::CameraScene scene;
           scene.viewer = world.robot_pose(i);
           scene.head_pan_rad = f.head_pan_rad;
-          scene.yaw_rate_radps =
-              (f.odometry.theta + wrap_angle(f.head_pan_rad - prev_pan[i])) /
-              scenario.control_period_s;
+          scene.yaw_rate_radps = (f.odometry.theta + wrap_angle(f.head_pan_rad - prev_pan[i])) /
+                                 scenario.control_period_s;
           scene.others = others;
           scene.ball = world.ball_position();
           scene.frame_seed = es + tick * n + i;
@@ -193,7 +192,8 @@ int main(int argc, char** argv) {
         next[i].mate.position_sigma_m = wm.self_sigma_m();
         next[i].mate.has_ball = wm.holding_ball();
         next[i].mate.stamp_s = stamp;
-        if (wm.ball()) next[i].ball = world_model::BallBelief{wm.ball()->position, wm.ball()->stamp_s, false};
+        if (wm.ball())
+          next[i].ball = world_model::BallBelief{wm.ball()->position, wm.ball()->stamp_s, false};
 
         // Belief against truth.
         Tally& t = tally[i];
@@ -237,8 +237,10 @@ int main(int argc, char** argv) {
           const Vec2 o = world.robot_pose(j).position();
           double best = 1e9;
           for (const auto& b : wm.opponents()) best = std::min(best, (b.position - o).norm());
-          if (best > 1e8) ++t.opp_missed;
-          else if (best > 0.3) ++t.opp_far;
+          if (best > 1e8)
+            ++t.opp_missed;
+          else if (best > 0.3)
+            ++t.opp_far;
           if ((o - truth.position()).norm() < 0.6) {
             ++t.near_ticks;
             if (best > 0.3) ++t.near_missed;
@@ -267,7 +269,8 @@ int main(int argc, char** argv) {
                   if (j == i) continue;
                   const Polar q = polar_from(truth, world.robot_pose(j).position());
                   std::printf(" %s r %.2f b %.2f th %.0f;", scenario.robots[j].id.c_str(), q.range,
-                              q.bearing, wrap_angle(world.robot_pose(j).theta - truth.theta) * 57.3);
+                              q.bearing,
+                              wrap_angle(world.robot_pose(j).theta - truth.theta) * 57.3);
                 }
                 const Polar bq = polar_from(truth, world.ball_position());
                 std::printf(" ball r %.2f b %.2f holder %d\n", bq.range, bq.bearing,
@@ -305,12 +308,11 @@ int main(int argc, char** argv) {
           std::printf("  ep %d t=%.1f %s ghost near: self(%.2f,%.2f) est(%.2f,%.2f)", k, stamp,
                       id.c_str(), truth.x, truth.y, wm.self_pose().x, wm.self_pose().y);
           for (const auto& b : wm.opponents())
-            std::printf(" opp(%.2f,%.2f age %.1f)", b.position.x, b.position.y,
-                        stamp - b.stamp_s);
+            std::printf(" opp(%.2f,%.2f age %.1f)", b.position.x, b.position.y, stamp - b.stamp_s);
           for (std::size_t j = 0; j < n; ++j)
             if (j != i)
-              std::printf(" %s(%.2f,%.2f)", scenario.robots[j].id.c_str(),
-                          world.robot_pose(j).x, world.robot_pose(j).y);
+              std::printf(" %s(%.2f,%.2f)", scenario.robots[j].id.c_str(), world.robot_pose(j).x,
+                          world.robot_pose(j).y);
           std::printf("\n");
         }
       }

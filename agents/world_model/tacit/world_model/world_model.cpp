@@ -90,11 +90,12 @@ void WorldModel::forget_unseen(const Pose2& pose, double pan,
     if (std::abs(wrap_angle(p.bearing - pan)) > 0.5 * params_.view_fov_rad - 2 * half_width) {
       continue;
     }
-    const bool hidden = std::any_of(sightings.begin(), sightings.end(), [&](const ObjectSighting& s) {
-      return s.range_m < p.range - 2 * kRobotHalfWidth_m &&
-             std::abs(wrap_angle(s.bearing_rad - p.bearing)) <
-                 std::atan2(2 * kRobotHalfWidth_m, std::max(s.range_m, 0.05));
-    });
+    const bool hidden =
+        std::any_of(sightings.begin(), sightings.end(), [&](const ObjectSighting& s) {
+          return s.range_m < p.range - 2 * kRobotHalfWidth_m &&
+                 std::abs(wrap_angle(s.bearing_rad - p.bearing)) <
+                     std::atan2(2 * kRobotHalfWidth_m, std::max(s.range_m, 0.05));
+        });
     if (!hidden) ++o.misses;
   }
   std::erase_if(opponents_, [&](const Opponent& o) { return o.misses >= params_.opponent_misses; });
