@@ -24,7 +24,6 @@ agent::Perception to_perception(const msg::RobotSensing& s) {
   p.stamp_s = s.stamp();
   p.odometry = Pose2{s.odom().dx(), s.odom().dy(), s.odom().dtheta()};
   p.holding_ball = s.holding_ball();
-  p.head_pan_rad = s.head_pan();
   p.landmarks.reserve(s.landmarks().size());
   for (const auto& l : s.landmarks()) {
     p.landmarks.push_back({l.landmark_id(), l.range(), l.bearing()});

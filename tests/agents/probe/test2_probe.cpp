@@ -88,8 +88,7 @@ int main(int argc, char** argv) {
   std::string scenario_path, cam_lm = "r1,r2,r3", cam_obj = "r1,r2,r3";
   int episodes = 100, first = 0;
   long long seed = 1;
-  bool verbose = false, no_view = false;
-  app.add_flag("--no-view", no_view, "the world model is not told where the camera looked");
+  bool verbose = false;
   app.add_option("--scenario", scenario_path)->required();
   app.add_option("--episodes", episodes);
   app.add_option("--first", first, "first episode index");
@@ -144,7 +143,6 @@ int main(int argc, char** argv) {
         p.stamp_s = stamp;
         p.odometry = f.odometry;
         p.holding_ball = f.holding_ball;
-        if (!no_view) p.head_pan_rad = f.head_pan_rad;
         const std::string& id = scenario.robots[i].id;
         const bool cl = lm_cam.count(id) > 0, co = obj_cam.count(id) > 0;
         if (cl || co) {

@@ -81,7 +81,7 @@ arbiter::Decision AgentCore::step(const Perception& perception) {
   const double sigma =
       std::sqrt(std::max(0.0, estimate_.covariance(0, 0) + estimate_.covariance(1, 1)));
   world_.update_self(perception.stamp_s, estimate_.pose, sigma, perception.holding_ball,
-                     perception.objects, perception.head_pan_rad);
+                     perception.objects);
   world_.expire(perception.stamp_s);
   return config_.controller->decide(world_);
 }

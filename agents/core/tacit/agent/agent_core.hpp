@@ -4,7 +4,6 @@
 
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,7 +31,6 @@ struct Perception {
   double stamp_s = 0;
   Pose2 odometry;  // increment since the previous period, robot frame
   bool holding_ball = false;
-  std::optional<double> head_pan_rad;  // where the camera looked (robot frame), if known
   std::vector<localization::LandmarkObservation> landmarks;
   std::vector<world_model::ObjectSighting> objects;
 };

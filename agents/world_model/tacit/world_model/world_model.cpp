@@ -7,8 +7,7 @@ namespace tacit::world_model {
 
 WorldModelParams WorldModelParams::from_config(const ConfigNode& node) {
   node.expect_only({"ball_forget_s", "teammate_timeout_s", "opponent_forget_s", "opponent_merge_m",
-                    "own_ball_weight", "ball_velocity_smoothing", "ball_velocity_max_gap_s",
-                    "view_fov_rad", "view_min_range_m", "view_max_range_m", "opponent_misses"});
+                    "own_ball_weight", "ball_velocity_smoothing", "ball_velocity_max_gap_s"});
   WorldModelParams p;
   p.ball_forget_s = node.number_or("ball_forget_s", p.ball_forget_s, 0.1, 60);
   p.teammate_timeout_s = node.number_or("teammate_timeout_s", p.teammate_timeout_s, 0.05, 60);
@@ -19,11 +18,6 @@ WorldModelParams WorldModelParams::from_config(const ConfigNode& node) {
       node.number_or("ball_velocity_smoothing", p.ball_velocity_smoothing, 0.0, 1.0);
   p.ball_velocity_max_gap_s =
       node.number_or("ball_velocity_max_gap_s", p.ball_velocity_max_gap_s, 0.0, 5.0);
-  p.view_fov_rad = node.number_or("view_fov_rad", p.view_fov_rad, 0.0, 2 * kPi);
-  p.view_min_range_m = node.number_or("view_min_range_m", p.view_min_range_m, 0.0, 10.0);
-  p.view_max_range_m = node.number_or("view_max_range_m", p.view_max_range_m, 0.0, 10.0);
-  p.opponent_misses =
-      static_cast<int>(node.number_or("opponent_misses", p.opponent_misses, 0, 1000));
   return p;
 }
 
@@ -35,8 +29,7 @@ WorldModel::WorldModel(std::string self_id, Team team, const FieldModel& field,
 }
 
 void WorldModel::update_self(double now_s, const Pose2& pose, double position_sigma_m,
-                             bool holding_ball, const std::vector<ObjectSighting>& sightings,
-                             std::optional<double> head_pan_rad) {
+                             bool holding_ball, const std::vector<ObjectSighting>& sightings) {
   now_s_ = now_s;
   self_pose_ = pose;
   self_sigma_m_ = position_sigma_m;
@@ -68,37 +61,6 @@ void WorldModel::update_self(double now_s, const Pose2& pose, double position_si
       opponents_.push_back(Opponent{world, now_s});
     }
   }
-  if (head_pan_rad && params_.opponent_misses > 0) forget_unseen(pose, *head_pan_rad, sightings);
-}
-
-// An opponent not refreshed this period, believed well inside the camera's view and in the
-// range where robots are seen, with nothing seen in front of it: a miss. A robot's width
-// inside the view's edges (half of one seen is not reported where it stands); in front of
-// it: any sighting (ball or robot) nearer by more than a robot, within a robot's width of
-// its bearing (it may hide what is behind).
-void WorldModel::forget_unseen(const Pose2& pose, double pan,
-                               const std::vector<ObjectSighting>& sightings) {
-  constexpr double kRobotHalfWidth_m = 0.1;
-  for (Opponent& o : opponents_) {
-    if (o.stamp_s >= now_s_) {
-      o.misses = 0;
-      continue;
-    }
-    const Polar p = polar_from(pose, o.position);
-    if (p.range < params_.view_min_range_m || p.range > params_.view_max_range_m) continue;
-    const double half_width = std::atan2(kRobotHalfWidth_m, p.range);
-    if (std::abs(wrap_angle(p.bearing - pan)) > 0.5 * params_.view_fov_rad - 2 * half_width) {
-      continue;
-    }
-    const bool hidden =
-        std::any_of(sightings.begin(), sightings.end(), [&](const ObjectSighting& s) {
-          return s.range_m < p.range - 2 * kRobotHalfWidth_m &&
-                 std::abs(wrap_angle(s.bearing_rad - p.bearing)) <
-                     std::atan2(2 * kRobotHalfWidth_m, std::max(s.range_m, 0.05));
-        });
-    if (!hidden) ++o.misses;
-  }
-  std::erase_if(opponents_, [&](const Opponent& o) { return o.misses >= params_.opponent_misses; });
 }
 
 void WorldModel::update_teammate(const Teammate& mate, const std::optional<BallBelief>& its_ball) {

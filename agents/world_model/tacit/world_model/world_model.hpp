@@ -24,14 +24,6 @@ struct WorldModelParams {
   // against the previous, and sightings further apart than the gap start again from rest.
   double ball_velocity_smoothing = 0.5;
   double ball_velocity_max_gap_s = 0.35;
-  // Negative evidence: an opponent believed where the camera looks now (inside its view by
-  // a robot's width, view_min_range_m..view_max_range_m away, not behind something seen
-  // nearer) and not seen there opponent_misses times running is not there any more (it has
-  // moved, or a sighting's range error put it there). 0 misses: kept until opponent_forget_s.
-  double view_fov_rad = 0.993;  // the ERS-7 camera's horizontal field of view
-  double view_min_range_m = 0.3;
-  double view_max_range_m = 2.0;
-  int opponent_misses = 2;
   static WorldModelParams from_config(const ConfigNode& node);
 };
 
@@ -53,7 +45,6 @@ struct Teammate {
 struct Opponent {
   Vec2 position;
   double stamp_s = 0;
-  int misses = 0;  // periods running it was in view and not seen
 };
 
 struct BallBelief {
@@ -68,12 +59,9 @@ class WorldModel {
   WorldModel(std::string self_id, Team team, const FieldModel& field,
              const WorldModelParams& params);
 
-  // One control period: own pose estimate and what the camera saw; with the head's pan
-  // (robot frame) the camera's view is known, and opponents believed in it but not seen
-  // are forgotten (WorldModelParams::opponent_misses).
+  // One control period: own pose estimate and what the camera saw.
   void update_self(double now_s, const Pose2& pose, double position_sigma_m, bool holding_ball,
-                   const std::vector<ObjectSighting>& sightings,
-                   std::optional<double> head_pan_rad = std::nullopt);
+                   const std::vector<ObjectSighting>& sightings);
   // A teammate's shared estimate (and its ball sighting, if any).
   void update_teammate(const Teammate& mate, const std::optional<BallBelief>& its_ball);
   // The teammate's writer went away (liveliness lost).
@@ -102,8 +90,6 @@ class WorldModel {
   bool closest_to_ball() const;
 
  private:
-  void forget_unseen(const Pose2& pose, double pan, const std::vector<ObjectSighting>& sightings);
-
   std::string self_id_;
   Team team_;
   FieldModel field_;
