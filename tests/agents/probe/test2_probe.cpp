@@ -85,7 +85,7 @@ std::set<std::string> split(const std::string& s) {
 
 int main(int argc, char** argv) {
   CLI::App app{"test2_probe"};
-  std::string scenario_path, cam_lm = "r1,r2,r3", cam_obj = "r1,r2,r3";
+  std::string scenario_path, cam_lm = "r1,r2,r3", cam_obj = "r1,r2,r3", old_det_ids;
   int episodes = 100, first = 0;
   long long seed = 1;
   bool verbose = false;
@@ -95,9 +95,12 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed);
   app.add_option("--camera-landmarks", cam_lm, "robots whose landmarks come from the camera");
   app.add_option("--camera-objects", cam_obj, "robots whose ball/robots come from the camera");
+  app.add_option("--lenient-robot-rows", old_det_ids,
+                 "robots whose detector takes robot stretches whole (robot_rows_must_fit off)");
   app.add_flag("-v", verbose);
   CLI11_PARSE(app, argc, argv);
-  const std::set<std::string> lm_cam = split(cam_lm), obj_cam = split(cam_obj);
+  const std::set<std::string> lm_cam = split(cam_lm), obj_cam = split(cam_obj),
+                              old_det = split(old_det_ids);
 
   const sim::Scenario scenario = sim::Scenario::load(scenario_path);
   const FieldModel sim_field = FieldModel::standard();
@@ -108,6 +111,11 @@ int main(int argc, char** argv) {
       sim_field, cam, camera::CameraNoise{scenario.camera.pixel_noise, scenario.camera.exposure_s});
   perception::Detector detector(
       field, cam, perception::ColourTable::load_file(perception::ColourTable::shipped()));
+  perception::DetectorParams old_params;
+  old_params.robot_rows_must_fit = false;
+  perception::Detector old_detector(
+      field, cam, perception::ColourTable::load_file(perception::ColourTable::shipped()),
+      old_params);
   perception::Detections det;
   cv::Mat image;
   const std::size_t n = scenario.robots.size();
@@ -158,7 +166,7 @@ int main(int argc, char** argv) {
           scene.ball = world.ball_position();
           scene.frame_seed = es + tick * n + i;
           renderer.render(scene, image);
-          detector.detect(image, f.head_pan_rad, det);
+          (old_det.count(id) ? old_detector : detector).detect(image, f.head_pan_rad, det);
         }
         prev_pan[i] = f.head_pan_rad;
         if (cl) {

@@ -251,6 +251,7 @@ void Detector::find_robots(double pan, Detections& out) {
     // is a small robot far away, a ghost. Such a stretch is part of the body it touches (it
     // joins the one nearest in rows, which keeps its own rows), or nothing.
     auto fits_a_robot = [&](const Stretch& s) {
+      if (!params_.robot_rows_must_fit) return true;
       if (s.bottom == kUnknown || s.top <= 0 || s.bottom + 1 >= rows) return true;  // cut: unknown
       const double uc = 0.5 * (s.a + s.b + 1);
       const double tb = std::tan(camera_.elevation(uc, s.bottom + 1));

@@ -35,6 +35,9 @@ struct DetectorParams {
   double max_post_range_m = 2.5;  // a lone post's foot is too few rows above the horizon beyond
   double max_range_m = 4.0;       // farther sightings are dropped
   double min_range_m = 0.05;
+  // A robot stretch whose top row does not fit its bottom row is part of the body it
+  // touches, or nothing (find_robots); false: taken whole, as a robot further away.
+  bool robot_rows_must_fit = true;
 };
 
 // Where the robot sees something, for drawing (image pixels) and for tests.
