@@ -6,3 +6,10 @@ target_link_libraries(defend_probe PRIVATE tacit_agent_core tacit_sim tacit_eval
 add_executable(dagger_probe dagger_probe.cpp)
 target_link_libraries(dagger_probe PRIVATE tacit_agent_core tacit_sim tacit_eval_report
                                            tacit_demonstrator tacit_casebase_builder CLI11::CLI11)
+# A diagnostic (not a test): test 2 in-process, each robot's landmarks and objects from the
+# sim's detections or its camera, with each robot's belief errors.
+add_executable(test2_probe test2_probe.cpp)
+target_link_libraries(test2_probe PRIVATE tacit_agent_core tacit_sim tacit_camera tacit_perception
+                                          CLI11::CLI11)
+add_executable(detector_dump detector_dump.cpp)
+target_link_libraries(detector_dump PRIVATE tacit_perception)
