@@ -263,13 +263,8 @@ void Detector::find_robots(double pan, Detections& out) {
       const double span = s.bottom + 1 - s.top;
       return std::abs(top->y - s.top) <= 3.0 + 0.25 * span;
     };
-    for (std::size_t i = 0; i < st.size();) {
-      if (fits_a_robot(st[i])) {
-        ++i;
-        continue;
-      }
-      const bool has_l = i > 0 && st[i - 1].b + 1 >= st[i].a;
-      const bool has_r = i + 1 < st.size() && st[i + 1].a <= st[i].b + 1;
+    // Stretch i joins the neighbour (of those allowed) closest to it in rows, or nothing.
+    auto absorb = [&](std::size_t i, bool has_l, bool has_r) {
       if (has_l || has_r) {
         const bool left = has_l && (!has_r || std::abs(st[i - 1].top - st[i].top) <=
                                                   std::abs(st[i + 1].top - st[i].top));
@@ -278,6 +273,14 @@ void Detector::find_robots(double pan, Detections& out) {
         n.b = std::max(n.b, st[i].b);
       }
       st.erase(st.begin() + static_cast<std::ptrdiff_t>(i));
+    };
+    for (std::size_t i = 0; i < st.size();) {
+      if (fits_a_robot(st[i])) {
+        ++i;
+        continue;
+      }
+      absorb(i, i > 0 && st[i - 1].b + 1 >= st[i].a,
+             i + 1 < st.size() && st[i + 1].a <= st[i].b + 1);
       i = 0;
     }
     // Slivers, too narrow for a robot at their range (the smeared ends of a body, a robot
@@ -294,13 +297,7 @@ void Detector::find_robots(double pan, Detections& out) {
         ++i;
         continue;
       }
-      const bool has_l = i > 0, has_r = i + 1 < st.size();
-      const bool left = has_l && (!has_r || std::abs(st[i - 1].top - st[i].top) <=
-                                                std::abs(st[i + 1].top - st[i].top));
-      Stretch& n = left ? st[i - 1] : st[i + 1];
-      n.a = std::min(n.a, st[i].a);
-      n.b = std::max(n.b, st[i].b);
-      st.erase(st.begin() + static_cast<std::ptrdiff_t>(i));
+      absorb(i, i > 0, i + 1 < st.size());
       i = 0;
     }
     for (std::size_t i = 0; i < st.size(); ++i) {
