@@ -11,5 +11,3 @@ target_link_libraries(dagger_probe PRIVATE tacit_agent_core tacit_sim tacit_eval
 add_executable(test2_probe test2_probe.cpp)
 target_link_libraries(test2_probe PRIVATE tacit_agent_core tacit_sim tacit_camera tacit_perception
                                           CLI11::CLI11)
-add_executable(detector_dump detector_dump.cpp)
-target_link_libraries(detector_dump PRIVATE tacit_perception)
