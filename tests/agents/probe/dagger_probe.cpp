@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "probe_support.hpp"
 #include "tacit/agent/agent_core.hpp"
 #include "tacit/casebase/log_samples.hpp"
 #include "tacit/cbr/review.hpp"
@@ -35,20 +36,18 @@ using namespace tacit;
 
 namespace {
 
-agent::Perception to_perception(const sim::SensingFrame& f, double stamp_s) {
-  agent::Perception p;
-  p.stamp_s = stamp_s;
-  p.odometry = f.odometry;
-  p.holding_ball = f.holding_ball;
-  for (std::size_t k = 0; k < f.landmark_count; ++k) {
-    p.landmarks.push_back(
-        {f.landmarks[k].landmark_id, f.landmarks[k].range_m, f.landmarks[k].bearing_rad});
-  }
-  for (std::size_t k = 0; k < f.object_count; ++k) {
-    p.objects.push_back({f.objects[k].kind == sim::ObjectKind::kBall, f.objects[k].team,
-                         f.objects[k].bearing_rad, f.objects[k].range_m});
-  }
-  return p;
+using probe::to_perception;
+
+// What the trainer sees when it acts on robot `core`'s belief: its pose estimate and the
+// nearest opponent it believes in.
+teleop::TruthSnapshot belief_snapshot(const agent::AgentCore& core, Team team, double stamp_s) {
+  const auto& wm = core.world();
+  teleop::TruthSnapshot snap;
+  snap.stamp_s = stamp_s;
+  snap.team = team;
+  snap.trainee = wm.self_pose();
+  if (const auto opp = wm.nearest_opponent()) snap.opponents.push_back(Pose2{opp->x, opp->y, 0});
+  return snap;
 }
 
 const char* kSlip =
@@ -116,13 +115,7 @@ void train_round(const sim::Scenario& scenario, const std::string& casebase, con
         const arbiter::Decision dec = cores[i]->step(to_perception(world.sense(i), stamp));
         sim::Command cmd{dec.forward, dec.strafe, dec.turn, static_cast<sim::Action>(dec.action)};
         if (i == di) {
-          const auto& wm = cores[i]->world();
-          teleop::TruthSnapshot snap;
-          snap.stamp_s = stamp;
-          snap.team = scenario.robots[i].team;
-          snap.trainee = wm.self_pose();
-          const auto opp = wm.nearest_opponent();
-          if (opp) snap.opponents.push_back(Pose2{opp->x, opp->y, 0});
+          teleop::TruthSnapshot snap = belief_snapshot(*cores[i], scenario.robots[i].team, stamp);
           if (o.lag) {
             const teleop::TruthSnapshot now = snap;
             snap.trainee = prev.trainee;
@@ -147,6 +140,8 @@ void train_round(const sim::Scenario& scenario, const std::string& casebase, con
           took_over += take;
           ++steps;
           if (tick > 0) {  // the trainer cannot know an episode's first tick
+            const auto& wm = cores[i]->world();
+            const auto opp = wm.nearest_opponent();
             training::TrainingRecord r;
             r.seq = ++seq;
             r.stamp_s = stamp;
@@ -225,14 +220,8 @@ int evaluate(const sim::Scenario& scenario, const std::string& casebase, const O
       for (std::size_t i = 0; i < cores.size(); ++i) {
         const arbiter::Decision dec = cores[i]->step(to_perception(world.sense(i), stamp));
         if (i == di) {
-          const auto& wm = cores[i]->world();
-          teleop::TruthSnapshot snap;
-          snap.stamp_s = stamp;
-          snap.team = scenario.robots[i].team;
-          snap.trainee = wm.self_pose();
-          const auto opp = wm.nearest_opponent();
-          if (opp) {
-            snap.opponents.push_back(Pose2{opp->x, opp->y, 0});
+          teleop::TruthSnapshot snap = belief_snapshot(*cores[i], scenario.robots[i].team, stamp);
+          if (!snap.opponents.empty()) {
             const teleop::DemoCommand c = reference.command(snap);
             const double e =
                 std::max({std::abs(c.forward - dec.forward), std::abs(c.strafe - dec.strafe),

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "probe_support.hpp"
 #include "tacit/agent/agent_core.hpp"
 #include "tacit/eval/judges.hpp"
 #include "tacit/sim/scenario.hpp"
@@ -23,21 +24,7 @@ using namespace tacit;
 
 namespace {
 
-agent::Perception to_perception(const sim::SensingFrame& f, double stamp_s) {
-  agent::Perception p;
-  p.stamp_s = stamp_s;
-  p.odometry = f.odometry;
-  p.holding_ball = f.holding_ball;
-  for (std::size_t k = 0; k < f.landmark_count; ++k) {
-    p.landmarks.push_back(
-        {f.landmarks[k].landmark_id, f.landmarks[k].range_m, f.landmarks[k].bearing_rad});
-  }
-  for (std::size_t k = 0; k < f.object_count; ++k) {
-    p.objects.push_back({f.objects[k].kind == sim::ObjectKind::kBall, f.objects[k].team,
-                         f.objects[k].bearing_rad, f.objects[k].range_m});
-  }
-  return p;
-}
+using probe::to_perception;
 
 }  // namespace
 
