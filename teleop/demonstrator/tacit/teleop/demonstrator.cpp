@@ -42,12 +42,8 @@ bool Demonstrator::fits_start(const TruthSnapshot& first) const {
            off_deg >= params_.turn_start_min_bearing_deg &&
            off_deg <= params_.turn_start_max_bearing_deg;
   }
-  const bool far_off = to_ball.range >= params_.walk_far_min_m &&
-                       to_ball.range <= params_.walk_far_max_m &&
-                       off_deg <= params_.walk_far_bearing_deg;
-  return far_off ||
-         (to_ball.range >= params_.walk_start_min_m && to_ball.range <= params_.walk_start_max_m &&
-          off_deg <= params_.walk_start_bearing_deg);
+  return to_ball.range >= params_.walk_start_min_m && to_ball.range <= params_.walk_start_max_m &&
+         off_deg <= params_.walk_start_bearing_deg;
 }
 
 DemoCommand Demonstrator::command(const TruthSnapshot& now) {
@@ -150,26 +146,24 @@ DemoCommand Demonstrator::policy(const TruthSnapshot& seen) {
       // joystick's dead zone leaves small errors uncorrected): the further the ball is off to
       // a side, the harder the turn and the less the walk, turning on the spot when it is
       // well off, and sidestepping towards it.
-      constexpr double kPushed = 1.3;  // "full": held against the stop
-      const double full_turn = params_.get_full_turn_deg * kPi / 180;
-      const double walk_up_to = params_.get_walk_up_to_deg * kPi / 180;
-      const double walk_none = params_.get_walk_none_deg * kPi / 180;
       const Polar to_ball = polar_from(me, seen.ball);
       const double off = std::abs(to_ball.bearing);
-      c.turn =
-          off >= full_turn ? std::copysign(kPushed, to_ball.bearing) : to_ball.bearing / full_turn;
-      const double walk = to_ball.range < params_.get_near_m ? params_.get_near_walk : kPushed;
-      c.forward = walk * std::clamp((walk_none - off) / (walk_none - walk_up_to), 0.0, 1.0);
-      c.strafe = params_.get_strafe * std::sin(to_ball.bearing);  // and sidesteps towards it
       if (params_.get_step_policy) {
-        c.turn = turn_for(to_ball.bearing) * params_.get_step_turn_scale;
+        c.turn = turn_for(to_ball.bearing);
         const double ramp = std::max(1e-6, params_.get_step_ramp_deg) * kPi / 180;
         const double mid = params_.get_step_walk_deg * kPi / 180;
-        const double full =
-            (to_ball.range < params_.get_step_near_m ? 0.6 : 1.0) * params_.get_step_walk_scale;
         const double u = std::clamp((off - (mid - ramp / 2)) / ramp, 0.0, 1.0);
-        c.forward = full + (0.2 - full) * u;
+        c.forward = 1.0 + (0.2 - 1.0) * u;
         c.strafe = clamp1(0.6 * std::sin(to_ball.bearing));
+      } else {
+        constexpr double kPushed = 1.3;  // "full": held against the stop
+        const double full_turn = params_.get_full_turn_deg * kPi / 180;
+        const double walk_up_to = params_.get_walk_up_to_deg * kPi / 180;
+        const double walk_none = params_.get_walk_none_deg * kPi / 180;
+        c.turn = off >= full_turn ? std::copysign(kPushed, to_ball.bearing)
+                                  : to_ball.bearing / full_turn;
+        c.forward = kPushed * std::clamp((walk_none - off) / (walk_none - walk_up_to), 0.0, 1.0);
+        c.strafe = params_.get_strafe * std::sin(to_ball.bearing);  // and sidesteps towards it
       }
       if (seen.trainee_holds_ball || to_ball.range < 0.2) run_finished_ = true;
       break;

@@ -64,30 +64,26 @@ struct DemonstratorParams {
   // wrong for a moment after a start, and a ball it sees then is remembered in the wrong
   // place, so what the trainer did would be recorded against where it is not).
   double get_settle_s = 1.0;
-  // Get object's stick: the turn is full from get_full_turn_deg off; the walk is full up to
-  // get_walk_up_to_deg off and nothing from get_walk_none_deg; closer than get_near_m the walk
-  // is at most get_near_walk; the sidestep is get_strafe * sin(bearing).
+  // Get object's smooth stick (get_step_policy false): the turn is full from get_full_turn_deg
+  // off; the walk is full up to get_walk_up_to_deg off and nothing from get_walk_none_deg; the
+  // sidestep is get_strafe * sin(bearing).
   double get_full_turn_deg = 70, get_walk_up_to_deg = 20, get_walk_none_deg = 75;
-  double get_near_m = 0, get_near_walk = 1.3;
   double get_strafe = 0.7;
   // get_step_policy (the default): the trainer of the session before (turn 1.2 per radian of
   // bearing after a dead band, sidestep 0.6 sin(bearing)) walks full while the ball is less
   // than about get_step_walk_deg off and slowly (0.2) beyond, the change spread over
-  // get_step_ramp_deg; closer than get_step_near_m it walks at 0.6. It turns to the ball and
+  // get_step_ramp_deg. It turns to the ball and
   // then walks, where the smooth stick above walks in a wide arc: with the ball held, the
   // arc took test 1's R2 to the goal above the centre line, and R1 ended too close or behind.
   bool get_step_policy = true;
-  double get_step_turn_scale = 1, get_step_walk_scale = 1, get_step_walk_deg = 28.65;
-  double get_step_near_m = 0, get_step_ramp_deg = 20;
+  double get_step_walk_deg = 28.65, get_step_ramp_deg = 20;
   bool choose_starts = true;  // false: drive whatever start comes (--play)
   // Walk-ups 0.4-1.2 m from the ball with it up to 40 deg off: with the ball held, get goal
   // starts about 1 m from the goal and 20-40 deg off it (test 1, test 2), and needs the turn
   // there demonstrated, not a walk-straight case from the narrow approach path.
   double walk_start_min_m = 0.4, walk_start_max_m = 1.2;
   double walk_start_bearing_deg = 40;  // placed facing the ball within this
-  // Optional second zone of walk-up starts (0: none).
-  double walk_far_min_m = 0, walk_far_max_m = 0, walk_far_bearing_deg = 0;
-  int turn_run_every = 6;  // 0: never
+  int turn_run_every = 6;              // 0: never
   double turn_start_min_m = 0.28, turn_start_max_m = 0.4;
   double turn_start_min_bearing_deg = 50, turn_start_max_bearing_deg = 130;
   std::uint64_t seed = 1;
