@@ -139,9 +139,9 @@ msg::ObjectBelief belief(std::optional<Vec2> p) {
   return b;
 }
 
-// What the robot perceived and did this period, for the training log.
+// What the robot perceived this period and the trainer's command for it, for the training log.
 msg::TrainingSample training_sample(const agent::AgentCore& core, const msg::RobotSensing& s,
-                                    const msg::MotionCommand& cmd, const std::string& behavior,
+                                    const arbiter::Decision& label, const std::string& behavior,
                                     std::uint64_t seq) {
   const auto& world = core.world();
   msg::TrainingSample t;
@@ -164,10 +164,10 @@ msg::TrainingSample training_sample(const agent::AgentCore& core, const msg::Rob
   t.own_goal(belief(world.field().own_goal(world.team())));
   t.enemy_goal(belief(world.field().enemy_goal(world.team())));
   t.sideline_ref(world.field().enemy_goal(world.team()).x > 0 ? 0.0 : kPi);
-  t.forward(cmd.forward());
-  t.strafe(cmd.strafe());
-  t.turn(cmd.turn());
-  t.action(cmd.action());
+  t.forward(static_cast<float>(label.forward));
+  t.strafe(static_cast<float>(label.strafe));
+  t.turn(static_cast<float>(label.turn));
+  t.action(static_cast<std::uint8_t>(label.action));
   return t;
 }
 
@@ -587,13 +587,8 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       last_status = status;
       stepped_at = Clock::now();
       if (training) {
-        msg::MotionCommand said = cmd;
-        said.forward(static_cast<float>(label.forward));
-        said.strafe(static_cast<float>(label.strafe));
-        said.turn(static_cast<float>(label.turn));
-        said.action(static_cast<std::uint8_t>(label.action));
         training_out.write(
-            training_sample(core, s, said, trainer->behavior().to_string(), ++training_seq));
+            training_sample(core, s, label, trainer->behavior().to_string(), ++training_seq));
       }
       pending.pop_front();  // s is gone from here
     }
