@@ -2,6 +2,7 @@
 # the process shell that speaks the robots' topics.
 add_subdirectory(physics)
 add_subdirectory(camera)
+add_subdirectory(stepper)
 add_subdirectory(eval)
 add_executable(tacit-sim main.cpp)
-target_link_libraries(tacit-sim PRIVATE tacit_sim tacit_camera tacit_dds CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(tacit-sim PRIVATE tacit_stepper tacit_dds CLI11::CLI11 spdlog::spdlog)

@@ -1,6 +1,7 @@
 // tacit-sim: the robots' stand-in. Speaks exactly a robot bridge's topics (sensing out,
 // commands in) plus the referee's (truth, game state, control). Physics and referee live
-// in tacit_sim; this file only moves samples and keeps the clock.
+// in tacit_sim, stepped with the robots' sensing by tacit_stepper; this file only moves
+// samples and keeps the clock.
 
 #include <spdlog/spdlog.h>
 
@@ -10,10 +11,9 @@
 #include <optional>
 #include <thread>
 
-#include "tacit/camera/renderer.hpp"
 #include "tacit/contract/dds.hpp"
 #include "tacit/sim/scenario.hpp"
-#include "tacit/sim/world.hpp"
+#include "tacit/sim/stepper.hpp"
 
 namespace {
 
@@ -53,7 +53,7 @@ class SimBridge {
             bool score_localisation)
       : participant_(participant),
         scenario_(scenario),
-        world_(FieldModel::standard(), scenario),
+        stepper_(FieldModel::standard(), scenario),
         truth_out_(participant.writer(topics::kSimTruth)),
         game_out_(participant.writer(topics::kGameState)),
         control_in_(participant.reader(topics::kSimControl)),
@@ -65,13 +65,10 @@ class SimBridge {
       waiter_.attach(*cmd_in_.back());
     }
     waiter_.attach(*control_in_);
-    if (scenario.sensing == sim::SensingMode::kCamera) {
+    if (stepper_.has_camera()) {
       // One small frame at a time: OpenCV's thread pool (the motion blur) costs more CPU than
       // it saves, on cores the agents need.
       cv::setNumThreads(0);
-      camera_.emplace(FieldModel::standard(), CameraModel::ers7(),
-                      camera::CameraNoise{scenario.camera.pixel_noise, scenario.camera.exposure_s});
-      previous_pan_.resize(scenario.robots.size(), 0.0);
     }
     last_cmd_.resize(scenario.robots.size());
     last_cmd_time_.resize(scenario.robots.size(), Clock::time_point{});
@@ -97,14 +94,12 @@ class SimBridge {
       // have answered. So no answer (a command, a teammate's pose) for an earlier episode can
       // pass for one of this episode's.
       if (e > 0) ++tick_;
-      world_.reset_episode(r.seed);
-      episode_seed_ = r.seed;
-      episode_first_tick_ = tick_;
+      stepper_.reset_episode(r.seed);
       publish_game(r, msg::PHASE_RUNNING, "kick-off");
       r.outcome = scenario_.clock == sim::ClockMode::kLockstep ? run_lockstep(r) : run_realtime(r);
       r.reset = r.outcome == sim::EpisodeOutcome::kRunning && reset_seed_.has_value();
-      r.time_s = world_.episode_time_s();
-      r.collisions = world_.collisions();
+      r.time_s = stepper_.world().episode_time_s();
+      r.collisions = stepper_.world().collisions();
       sim_time += r.time_s;
       if (r.outcome == sim::EpisodeOutcome::kGoalFor) ++score_for_;
       if (r.outcome == sim::EpisodeOutcome::kGoalAgainst) ++score_against_;
@@ -150,9 +145,7 @@ class SimBridge {
     EpisodeResult warm;
     warm.episode = kWarmUpEpisode;
     warm.seed = seed;
-    world_.reset_episode(seed);
-    episode_seed_ = seed;
-    episode_first_tick_ = tick_;
+    stepper_.reset_episode(seed);
     std::vector<int> expected(scenario_.robots.size(), 0), known(scenario_.robots.size(), -1);
     for (std::size_t i = 0; i < scenario_.robots.size(); ++i) {
       for (const auto& other : scenario_.robots) {
@@ -225,8 +218,8 @@ class SimBridge {
         }
       }
       score_estimates();
-      for (std::size_t i = 0; i < last_cmd_.size(); ++i) world_.set_command(i, last_cmd_[i]);
-      const auto outcome = world_.tick();
+      for (std::size_t i = 0; i < last_cmd_.size(); ++i) stepper_.set_command(i, last_cmd_[i]);
+      const auto outcome = stepper_.step();
       ++tick_;
       publish_truth(r);
       if (outcome != sim::EpisodeOutcome::kRunning) return outcome;
@@ -253,12 +246,12 @@ class SimBridge {
       for (std::size_t i = 0; i < last_cmd_.size(); ++i) {
         // A robot whose commands went stale stands still at once.
         if (now - last_cmd_time_[i] < stale) {
-          world_.set_command(i, last_cmd_[i]);
+          stepper_.set_command(i, last_cmd_[i]);
         } else {
-          world_.halt(i);
+          stepper_.halt(i);
         }
       }
-      const auto outcome = world_.tick();
+      const auto outcome = stepper_.step();
       ++tick_;
       publish_truth(r);
       if (outcome != sim::EpisodeOutcome::kRunning) return outcome;
@@ -267,8 +260,9 @@ class SimBridge {
   }
 
   void publish_sensing(const EpisodeResult& r) {
+    stepper_.sense();
     for (std::size_t i = 0; i < scenario_.robots.size(); ++i) {
-      const sim::SensingFrame f = world_.sense(i);
+      const sim::SensingFrame& f = stepper_.frame(i);
       msg::RobotSensing& s = sensing_[i];
       // The image's buffer outlives the sample: the camera renders into it in place.
       std::vector<std::uint8_t> pixels = std::move(s.image().data());
@@ -284,8 +278,8 @@ class SimBridge {
       s.odom().dtheta(f.odometry.theta);
       s.head_pan(static_cast<float>(f.head_pan_rad));
       s.holding_ball(f.holding_ball);
-      if (camera_) {
-        render_camera(i, f, s);
+      if (stepper_.has_camera()) {
+        render_camera(i, s);
         sensing_out_[i].write(s);
         continue;
       }
@@ -309,26 +303,12 @@ class SimBridge {
   }
 
   // `sensing: camera`: what robot i's camera sees replaces the ready-made detections.
-  void render_camera(std::size_t i, const sim::SensingFrame& f, msg::RobotSensing& s) {
-    others_.clear();
-    for (std::size_t j = 0; j < scenario_.robots.size(); ++j) {
-      if (j != i) others_.push_back({world_.robot_pose(j), scenario_.robots[j].team});
-    }
-    camera::CameraScene scene;
-    scene.viewer = world_.robot_pose(i);
-    scene.head_pan_rad = f.head_pan_rad;
-    scene.yaw_rate_radps = (f.odometry.theta + wrap_angle(f.head_pan_rad - previous_pan_[i])) /
-                           scenario_.control_period_s;
-    previous_pan_[i] = f.head_pan_rad;
-    scene.others = others_;
-    scene.ball = world_.ball_position();
-    // The episode's own noise, whatever ran before it: an episode replays alone.
-    scene.frame_seed = episode_seed_ + (tick_ - episode_first_tick_) * scenario_.robots.size() + i;
+  void render_camera(std::size_t i, msg::RobotSensing& s) {
     auto& image = s.image();
-    const CameraModel& cam = camera_->camera();
+    const CameraModel& cam = *stepper_.camera_model();
     image.data().resize(static_cast<std::size_t>(cam.width_px * cam.height_px * 3));
     cv::Mat frame(cam.height_px, cam.width_px, CV_8UC3, image.data().data());
-    camera_->render(scene, frame);
+    stepper_.render(i, frame);
     image.width(static_cast<std::uint16_t>(frame.cols));
     image.height(static_cast<std::uint16_t>(frame.rows));
     image.encoding(msg::IMAGE_ENCODING_BGR8);
@@ -398,10 +378,10 @@ class SimBridge {
   void score_estimates() {
     if (!pose_in_) return;
     pose_in_->take([&](const msg::PoseEstimate& p) {
-      if (p.tick() != tick_ || world_.episode_time_s() < kSettle_s) return;
+      if (p.tick() != tick_ || stepper_.world().episode_time_s() < kSettle_s) return;
       const int i = scenario_.robot_index(p.robot_id());
       if (i < 0) return;
-      const Pose2 truth = world_.robot_pose(static_cast<std::size_t>(i));
+      const Pose2 truth = stepper_.world().robot_pose(static_cast<std::size_t>(i));
       pose_error_m_ += std::hypot(p.pose().x() - truth.x, p.pose().y() - truth.y);
       heading_error_rad_ += std::abs(wrap_angle(p.pose().theta() - truth.theta));
       ++pose_samples_;
@@ -424,7 +404,7 @@ class SimBridge {
     t.tick(tick_);
     t.stamp(static_cast<double>(tick_) * scenario_.control_period_s);
     t.episode(r.episode);
-    const Vec2 b = world_.ball_position(), v = world_.ball_velocity();
+    const Vec2 b = stepper_.world().ball_position(), v = stepper_.world().ball_velocity();
     t.ball().x(b.x);
     t.ball().y(b.y);
     t.ball_vx(v.x);
@@ -433,11 +413,11 @@ class SimBridge {
       msg::RobotTruth rt;
       rt.robot_id(scenario_.robots[i].id);
       rt.team(static_cast<std::uint8_t>(scenario_.robots[i].team));
-      const Pose2 p = world_.robot_pose(i);
+      const Pose2 p = stepper_.world().robot_pose(i);
       rt.pose().x(p.x);
       rt.pose().y(p.y);
       rt.pose().theta(p.theta);
-      rt.holding_ball(world_.ball_holder() == static_cast<int>(i));
+      rt.holding_ball(stepper_.world().ball_holder() == static_cast<int>(i));
       t.robots().push_back(rt);
     }
     truth_out_.write(t);
@@ -451,8 +431,8 @@ class SimBridge {
     const bool blue_attacks = scenario_.attacking_team == Team::kBlue;
     g.score_blue(blue_attacks ? score_for_ : score_against_);
     g.score_yellow(blue_attacks ? score_against_ : score_for_);
-    g.episode_time(world_.episode_time_s());
-    g.collisions(static_cast<std::uint32_t>(world_.collisions()));
+    g.episode_time(stepper_.world().episode_time_s());
+    g.collisions(static_cast<std::uint32_t>(stepper_.world().collisions()));
     g.last_event(event);
     g.lockstep(scenario_.clock == sim::ClockMode::kLockstep);
     for (const auto& robot : scenario_.robots) {
@@ -477,7 +457,7 @@ class SimBridge {
 
   contract::Participant& participant_;
   const sim::Scenario& scenario_;
-  sim::World world_;
+  sim::Stepper stepper_;
   std::vector<contract::Writer<msg::RobotSensing>> sensing_out_;
   std::vector<std::unique_ptr<contract::Reader<msg::MotionCommand>>> cmd_in_;
   contract::Writer<msg::SimTruth> truth_out_;
@@ -492,14 +472,10 @@ class SimBridge {
   std::uint64_t pose_samples_ = 0;
   contract::DataWaiter waiter_;
   std::vector<msg::RobotSensing> sensing_ = std::vector<msg::RobotSensing>(16);
-  std::optional<camera::CameraRenderer> camera_;  // sensing: camera
-  std::vector<double> previous_pan_;
-  std::vector<camera::SceneRobot> others_;
   std::vector<sim::Command> last_cmd_;
   std::vector<Clock::time_point> last_cmd_time_;
   std::vector<bool> answered_;
   std::uint64_t tick_ = 0;
-  std::uint64_t episode_seed_ = 0, episode_first_tick_ = 0;  // camera noise
   std::uint64_t invalid_answers_ = 0;  // out-of-range commands that answered a lockstep tick
   std::uint32_t score_for_ = 0, score_against_ = 0;
   bool stop_ = false;
