@@ -26,17 +26,14 @@
 #include "tacit/casebase/log_samples.hpp"
 #include "tacit/cbr/review.hpp"
 #include "tacit/config.hpp"
-#include "tacit/eval/judges.hpp"
 #include "tacit/sim/scenario.hpp"
-#include "tacit/sim/world.hpp"
+#include "tacit/sim/stepper.hpp"
 #include "tacit/teleop/demonstrator.hpp"
 #include "tacit/training/training_log.hpp"
 
 using namespace tacit;
 
 namespace {
-
-using probe::to_perception;
 
 // What the trainer sees when it acts on robot `core`'s belief: its pose estimate and the
 // nearest opponent it believes in.
@@ -75,13 +72,12 @@ struct Options {
 void train_round(const sim::Scenario& scenario, const std::string& casebase, const Options& o,
                  int round, const std::string& log_path) {
   const FieldModel field = FieldModel::standard();
-  sim::World world(field, scenario);
-  std::vector<std::unique_ptr<agent::AgentCore>> cores;
-  for (const auto& r : scenario.robots) {
-    agent::AgentConfig cfg = agent::AgentConfig::load(r.config);
-    if (r.id == "r1" && !casebase.empty()) cfg = learnt_config(casebase);
-    cores.push_back(std::make_unique<agent::AgentCore>(r.id, r.team, field, cfg));
-  }
+  sim::Stepper stepper(field, scenario, /*camera=*/false);
+  const sim::World& world = stepper.world();
+  probe::Cores cores = probe::make_cores(scenario, field, [&](const sim::RobotSpec& r) {
+    return r.id == "r1" && !casebase.empty() ? learnt_config(casebase)
+                                             : agent::AgentConfig::load(r.config);
+  });
   const std::size_t di = static_cast<std::size_t>(scenario.robot_index("r1"));
   teleop::DemonstratorParams params;
   params.seed = static_cast<std::uint64_t>(o.train_seed) * 100 + static_cast<std::uint64_t>(round);
@@ -100,20 +96,20 @@ void train_round(const sim::Scenario& scenario, const std::string& casebase, con
   std::uint64_t seq = 0;
   while (trained < o.round_s) {
     const std::uint64_t es = rng();
-    world.reset_episode(es);
-    for (auto& c : cores) c->start_episode(es);
+    stepper.reset_episode(es);
+    probe::start_episode(cores, es);
     demo.start_run(0);
     ++episode;
-    std::uint64_t tick = 0;
     teleop::TruthSnapshot prev;
     prev.trainee = world.robot_pose(di);
     sim::EpisodeOutcome outcome = sim::EpisodeOutcome::kRunning;
     while (outcome == sim::EpisodeOutcome::kRunning && !demo.run_finished() &&
            trained < o.round_s) {
-      const double stamp = static_cast<double>(tick) * scenario.control_period_s;
-      for (std::size_t i = 0; i < cores.size(); ++i) {
-        const arbiter::Decision dec = cores[i]->step(to_perception(world.sense(i), stamp));
-        sim::Command cmd{dec.forward, dec.strafe, dec.turn, static_cast<sim::Action>(dec.action)};
+      const double stamp = stepper.stamp_s();
+      const std::uint64_t tick = stepper.tick();
+      outcome = stepper.step([&](std::size_t i, const sim::SensingFrame& f) {
+        const arbiter::Decision dec = cores[i]->step(probe::to_perception(f, stamp));
+        sim::Command cmd = probe::to_command(dec);
         if (i == di) {
           teleop::TruthSnapshot snap = belief_snapshot(*cores[i], scenario.robots[i].team, stamp);
           if (o.lag) {
@@ -159,10 +155,8 @@ void train_round(const sim::Scenario& scenario, const std::string& casebase, con
             log.append(r);
           }
         }
-        world.set_command(i, cmd);
-      }
-      outcome = world.tick();
-      ++tick;
+        return cmd;
+      });
       trained += scenario.control_period_s;
     }
   }
@@ -193,13 +187,10 @@ std::string build(const std::vector<std::string>& logs, const Options& o, int ro
 
 int evaluate(const sim::Scenario& scenario, const std::string& casebase, const Options& o) {
   const FieldModel field = FieldModel::standard();
-  sim::World world(field, scenario);
-  std::vector<std::unique_ptr<agent::AgentCore>> cores;
-  for (const auto& r : scenario.robots) {
-    agent::AgentConfig cfg = agent::AgentConfig::load(r.config);
-    if (r.id == "r1") cfg = learnt_config(casebase);
-    cores.push_back(std::make_unique<agent::AgentCore>(r.id, r.team, field, cfg));
-  }
+  sim::Stepper stepper(field, scenario, /*camera=*/false);
+  probe::Cores cores = probe::make_cores(scenario, field, [&](const sim::RobotSpec& r) {
+    return r.id == "r1" ? learnt_config(casebase) : agent::AgentConfig::load(r.config);
+  });
   const std::size_t di = static_cast<std::size_t>(scenario.robot_index("r1"));
   int defended = 0;
   teleop::DemonstratorParams exact;
@@ -211,14 +202,13 @@ int evaluate(const sim::Scenario& scenario, const std::string& casebase, const O
   for (int k = 0; k < o.episodes; ++k) {
     const std::uint64_t es =
         sim::episode_seed(static_cast<std::uint64_t>(o.seed), static_cast<std::uint32_t>(k));
-    world.reset_episode(es);
-    for (auto& c : cores) c->start_episode(es);
+    stepper.reset_episode(es);
+    probe::start_episode(cores, es);
     sim::EpisodeOutcome outcome = sim::EpisodeOutcome::kRunning;
-    std::uint64_t tick = 0;
     while (outcome == sim::EpisodeOutcome::kRunning) {
-      const double stamp = static_cast<double>(tick) * scenario.control_period_s;
-      for (std::size_t i = 0; i < cores.size(); ++i) {
-        const arbiter::Decision dec = cores[i]->step(to_perception(world.sense(i), stamp));
+      const double stamp = stepper.stamp_s();
+      outcome = stepper.step([&](std::size_t i, const sim::SensingFrame& f) {
+        const arbiter::Decision dec = cores[i]->step(probe::to_perception(f, stamp));
         if (i == di) {
           teleop::TruthSnapshot snap = belief_snapshot(*cores[i], scenario.robots[i].team, stamp);
           if (!snap.opponents.empty()) {
@@ -229,26 +219,10 @@ int evaluate(const sim::Scenario& scenario, const std::string& casebase, const O
             err += e, ++n, far += e > 0.5;
           }
         }
-        world.set_command(
-            i, {dec.forward, dec.strafe, dec.turn, static_cast<sim::Action>(dec.action)});
-      }
-      outcome = world.tick();
-      ++tick;
+        return probe::to_command(dec);
+      });
     }
-    eval::TruthFrame frame;
-    for (std::size_t i = 0; i < cores.size(); ++i) {
-      frame.robots.push_back({scenario.robots[i].id, scenario.robots[i].team, world.robot_pose(i),
-                              world.ball_holder() == static_cast<int>(i)});
-    }
-    const Team dteam = scenario.robots[di].team;
-    const bool scored_against =
-        (outcome == sim::EpisodeOutcome::kGoalFor && dteam != scenario.attacking_team) ||
-        (outcome == sim::EpisodeOutcome::kGoalAgainst && dteam == scenario.attacking_team);
-    sim::DefendEvaluation spec{"r1"};
-    for (const auto& e : scenario.evaluate.defend) {
-      if (e.robot == "r1") spec = e;
-    }
-    defended += !scored_against && eval::between_attacker_and_goal(frame, spec, field);
+    defended += probe::judge_defence(stepper.world(), outcome, "r1", field).defended;
   }
   std::printf("  imitation error vs the exact trainer: mean %.3f, > 0.5 in %.3f of %ld ticks\n",
               n ? err / static_cast<double>(n) : 0.0,

@@ -15,18 +15,11 @@
 
 #include "probe_support.hpp"
 #include "tacit/agent/agent_core.hpp"
-#include "tacit/eval/judges.hpp"
 #include "tacit/sim/scenario.hpp"
-#include "tacit/sim/world.hpp"
+#include "tacit/sim/stepper.hpp"
 #include "tacit/teleop/demonstrator.hpp"
 
 using namespace tacit;
-
-namespace {
-
-using probe::to_perception;
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"defend_probe"};
@@ -46,14 +39,10 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   const sim::Scenario scenario = sim::Scenario::load(scenario_path);
-  const FieldModel sim_field = FieldModel::standard();
-  sim::World world(sim_field, scenario);
   const FieldModel field = FieldModel::standard();  // detections: ids as the sim's
-  std::vector<std::unique_ptr<agent::AgentCore>> cores;
-  for (const auto& r : scenario.robots) {
-    cores.push_back(std::make_unique<agent::AgentCore>(r.id, r.team, field,
-                                                       agent::AgentConfig::load(r.config)));
-  }
+  sim::Stepper stepper(field, scenario, /*camera=*/false);
+  const sim::World& world = stepper.world();
+  probe::Cores cores = probe::make_cores(scenario, field);
   const int d = scenario.robot_index(defender_id);
   if (d < 0) return 2;
   const auto di = static_cast<std::size_t>(d);
@@ -69,19 +58,17 @@ int main(int argc, char** argv) {
   for (int k = 0; k < episodes; ++k) {
     const std::uint64_t es =
         sim::episode_seed(static_cast<std::uint64_t>(seed), static_cast<std::uint32_t>(k));
-    world.reset_episode(es);
-    for (auto& c : cores) c->start_episode(es);
+    stepper.reset_episode(es);
+    probe::start_episode(cores, es);
     demo.start_run(0);
     sim::EpisodeOutcome outcome = sim::EpisodeOutcome::kRunning;
-    std::uint64_t tick = 0;
     std::vector<Pose2> last_truth;
     for (std::size_t i = 0; i < cores.size(); ++i) last_truth.push_back(world.robot_pose(i));
     double ep_pose = 0, ep_goal = 0, ep_att = 0;
     long ep_ticks = 0;
     while (outcome == sim::EpisodeOutcome::kRunning) {
-      const double stamp = static_cast<double>(tick) * scenario.control_period_s;
-      for (std::size_t i = 0; i < cores.size(); ++i) {
-        const sim::SensingFrame f = world.sense(i);
+      const double stamp = stepper.stamp_s();
+      outcome = stepper.step([&](std::size_t i, const sim::SensingFrame& f) {
         if (verbose && i == di && stamp < 5) {
           std::printf("    sense t=%.1f pan=%.2f lm=%zu obj=%zu:", stamp, f.head_pan_rad,
                       f.landmark_count, f.object_count);
@@ -91,13 +78,13 @@ int main(int argc, char** argv) {
           }
           std::printf("\n");
         }
-        agent::Perception perception = to_perception(f, stamp);
+        agent::Perception perception = probe::to_perception(f, stamp);
         if (true_odometry && i == di) {
           perception.odometry = world.robot_pose(i).relative_to(last_truth[i]);
         }
         last_truth[i] = world.robot_pose(i);
         const arbiter::Decision dec = cores[i]->step(perception);
-        sim::Command cmd{dec.forward, dec.strafe, dec.turn, static_cast<sim::Action>(dec.action)};
+        sim::Command cmd = probe::to_command(dec);
         if (i == di) {
           const auto& wm = cores[i]->world();
           const Pose2 truth = world.robot_pose(i);
@@ -141,7 +128,7 @@ int main(int argc, char** argv) {
           bsnap.trainee = belief;
           if (opp) bsnap.opponents.push_back(Pose2{opp->x, opp->y, 0});
           const teleop::DemoCommand ref = reference.command(bsnap);
-          if (verbose && tick % 5 == 0) {
+          if (verbose && stepper.tick() % 5 == 0) {
             std::printf("    ref(%.2f,%.2f,%.2f) case %d d=%.1f\n", ref.forward, ref.strafe,
                         ref.turn, dec.activation_count ? dec.activations[0].case_id : -2,
                         dec.activation_count ? dec.activations[0].case_distance : -1.0);
@@ -169,30 +156,14 @@ int main(int argc, char** argv) {
             cmd = {dc.forward, dc.strafe, dc.turn, sim::Action::kNone};
           }
         }
-        world.set_command(i, cmd);
-      }
-      outcome = world.tick();
-      ++tick;
+        return cmd;
+      });
     }
-    // The judge, as tacit-eval applies it.
-    eval::TruthFrame frame;
-    for (std::size_t i = 0; i < cores.size(); ++i) {
-      frame.robots.push_back({scenario.robots[i].id, scenario.robots[i].team, world.robot_pose(i),
-                              world.ball_holder() == static_cast<int>(i)});
-    }
-    const Team dteam = scenario.robots[di].team;
-    const bool scored_against =
-        (outcome == sim::EpisodeOutcome::kGoalFor && dteam != scenario.attacking_team) ||
-        (outcome == sim::EpisodeOutcome::kGoalAgainst && dteam == scenario.attacking_team);
-    sim::DefendEvaluation spec{defender_id};
-    for (const auto& e : scenario.evaluate.defend) {
-      if (e.robot == defender_id) spec = e;
-    }
-    const bool ok = !scored_against && eval::between_attacker_and_goal(frame, spec, field);
-    defended += ok;
+    const probe::DefendVerdict verdict = probe::judge_defence(world, outcome, defender_id, field);
+    defended += verdict.defended;
     std::printf("episode %d seed %llu: %s%s t=%.1f pose_err=%.2f goal_err=%.2f att_err=%.2f\n", k,
-                static_cast<unsigned long long>(es), ok ? "defended" : "NOT",
-                scored_against ? " (goal)" : "", world.episode_time_s(), ep_pose / ep_ticks,
+                static_cast<unsigned long long>(es), verdict.defended ? "defended" : "NOT",
+                verdict.scored_against ? " (goal)" : "", world.episode_time_s(), ep_pose / ep_ticks,
                 ep_goal / ep_ticks, ep_att / ep_ticks);
     pose_err += ep_pose, goal_err += ep_goal, att_err += ep_att, ticks += ep_ticks;
   }

@@ -18,11 +18,11 @@
 #include <string>
 #include <vector>
 
+#include "probe_support.hpp"
 #include "tacit/agent/agent_core.hpp"
-#include "tacit/camera/renderer.hpp"
 #include "tacit/perception/detector.hpp"
 #include "tacit/sim/scenario.hpp"
-#include "tacit/sim/world.hpp"
+#include "tacit/sim/stepper.hpp"
 
 using namespace tacit;
 
@@ -103,12 +103,10 @@ int main(int argc, char** argv) {
                               old_det = split(old_det_ids);
 
   const sim::Scenario scenario = sim::Scenario::load(scenario_path);
-  const FieldModel sim_field = FieldModel::standard();
-  sim::World world(sim_field, scenario);
+  sim::Stepper stepper(FieldModel::standard(), scenario, /*camera=*/true);
+  const sim::World& world = stepper.world();
   const FieldModel field = perception::with_goal_posts(FieldModel::standard());
   const CameraModel cam = CameraModel::ers7();
-  camera::CameraRenderer renderer(
-      sim_field, cam, camera::CameraNoise{scenario.camera.pixel_noise, scenario.camera.exposure_s});
   perception::Detector detector(
       field, cam, perception::ColourTable::load_file(perception::ColourTable::shipped()));
   perception::DetectorParams old_params;
@@ -119,20 +117,15 @@ int main(int argc, char** argv) {
   perception::Detections det;
   cv::Mat image;
   const std::size_t n = scenario.robots.size();
-  std::vector<std::unique_ptr<agent::AgentCore>> cores;
-  for (const auto& r : scenario.robots) {
-    cores.push_back(std::make_unique<agent::AgentCore>(r.id, r.team, field,
-                                                       agent::AgentConfig::load(r.config)));
-  }
+  probe::Cores cores = probe::make_cores(scenario, field);
   std::vector<Tally> tally(n);
   int dumped = 0;
   int goals = 0;
   for (int k = first; k < first + episodes; ++k) {
     const std::uint64_t es =
         sim::episode_seed(static_cast<std::uint64_t>(seed), static_cast<std::uint32_t>(k));
-    world.reset_episode(es);
-    for (auto& c : cores) c->start_episode(es);
-    std::vector<double> prev_pan(n, 0.0);
+    stepper.reset_episode(es);
+    probe::start_episode(cores, es);
     struct Shared {
       bool valid = false;
       world_model::Teammate mate;
@@ -140,49 +133,20 @@ int main(int argc, char** argv) {
     };
     std::vector<Shared> shared(n);
     sim::EpisodeOutcome outcome = sim::EpisodeOutcome::kRunning;
-    std::uint64_t tick = 0;
     while (outcome == sim::EpisodeOutcome::kRunning) {
-      const double stamp = static_cast<double>(tick) * scenario.control_period_s;
+      const double stamp = stepper.stamp_s();
       std::vector<Shared> next(n);
-      std::vector<sim::Command> cmds(n);
-      for (std::size_t i = 0; i < n; ++i) {
-        const sim::SensingFrame f = world.sense(i);
-        agent::Perception p;
-        p.stamp_s = stamp;
-        p.odometry = f.odometry;
-        p.holding_ball = f.holding_ball;
+      outcome = stepper.step([&](std::size_t i, const sim::SensingFrame& f) {
+        // The sim's detections, and for the channels that come from the camera its detector's.
+        agent::Perception p = probe::to_perception(f, stamp);
         const std::string& id = scenario.robots[i].id;
         const bool cl = lm_cam.count(id) > 0, co = obj_cam.count(id) > 0;
         if (cl || co) {
-          std::vector<camera::SceneRobot> others;
-          for (std::size_t j = 0; j < n; ++j)
-            if (j != i) others.push_back({world.robot_pose(j), scenario.robots[j].team});
-          camera::CameraScene scene;
-          scene.viewer = world.robot_pose(i);
-          scene.head_pan_rad = f.head_pan_rad;
-          scene.yaw_rate_radps = (f.odometry.theta + wrap_angle(f.head_pan_rad - prev_pan[i])) /
-                                 scenario.control_period_s;
-          scene.others = others;
-          scene.ball = world.ball_position();
-          scene.frame_seed = es + tick * n + i;
-          renderer.render(scene, image);
+          stepper.render(i, image);
           (old_det.count(id) ? old_detector : detector).detect(image, f.head_pan_rad, det);
         }
-        prev_pan[i] = f.head_pan_rad;
-        if (cl) {
-          p.landmarks = det.landmarks;
-        } else {
-          for (std::size_t m = 0; m < f.landmark_count; ++m)
-            p.landmarks.push_back(
-                {f.landmarks[m].landmark_id, f.landmarks[m].range_m, f.landmarks[m].bearing_rad});
-        }
-        if (co) {
-          p.objects = det.objects;
-        } else {
-          for (std::size_t m = 0; m < f.object_count; ++m)
-            p.objects.push_back({f.objects[m].kind == sim::ObjectKind::kBall, f.objects[m].team,
-                                 f.objects[m].bearing_rad, f.objects[m].range_m});
-        }
+        if (cl) p.landmarks = det.landmarks;
+        if (co) p.objects = det.objects;
         auto& core = *cores[i];
         for (std::size_t j = 0; j < n; ++j) {
           if (j == i || !shared[j].valid || scenario.robots[j].team != scenario.robots[i].team)
@@ -190,7 +154,6 @@ int main(int argc, char** argv) {
           core.world().update_teammate(shared[j].mate, shared[j].ball);
         }
         const arbiter::Decision d = core.step(p);
-        cmds[i] = {d.forward, d.strafe, d.turn, static_cast<sim::Action>(d.action)};
         const auto& wm = core.world();
         next[i].valid = true;
         next[i].mate.id = id;
@@ -321,11 +284,9 @@ int main(int argc, char** argv) {
                           world.robot_pose(j).y);
           std::printf("\n");
         }
-      }
-      for (std::size_t i = 0; i < n; ++i) world.set_command(i, cmds[i]);
+        return probe::to_command(d);
+      });
       shared = next;
-      outcome = world.tick();
-      ++tick;
     }
     goals += outcome == sim::EpisodeOutcome::kGoalFor;
     if (verbose)
