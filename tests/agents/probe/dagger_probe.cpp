@@ -58,6 +58,15 @@ agent::AgentConfig learnt_config(const std::string& casebase) {
   return agent::AgentConfig::from_config(ConfigNode::from_string(text, "learnt"));
 }
 
+// The scenario's team, the trainee r1 driving with `casebase` (its own config when empty).
+probe::Cores team_with_trainee(const sim::Scenario& scenario, const FieldModel& field,
+                               const std::string& casebase) {
+  return probe::make_cores(scenario, field, [&](const sim::RobotSpec& r) {
+    return r.id == "r1" && !casebase.empty() ? learnt_config(casebase)
+                                             : agent::AgentConfig::load(r.config);
+  });
+}
+
 struct Options {
   double demo_s = 300, round_s = 300, takeover = 0.3, beta = 0;
   int rounds = 3, episodes = 50;
@@ -74,10 +83,7 @@ void train_round(const sim::Scenario& scenario, const std::string& casebase, con
   const FieldModel field = FieldModel::standard();
   sim::Stepper stepper(field, scenario, /*camera=*/false);
   const sim::World& world = stepper.world();
-  probe::Cores cores = probe::make_cores(scenario, field, [&](const sim::RobotSpec& r) {
-    return r.id == "r1" && !casebase.empty() ? learnt_config(casebase)
-                                             : agent::AgentConfig::load(r.config);
-  });
+  probe::Cores cores = team_with_trainee(scenario, field, casebase);
   const std::size_t di = static_cast<std::size_t>(scenario.robot_index("r1"));
   teleop::DemonstratorParams params;
   params.seed = static_cast<std::uint64_t>(o.train_seed) * 100 + static_cast<std::uint64_t>(round);
@@ -188,9 +194,7 @@ std::string build(const std::vector<std::string>& logs, const Options& o, int ro
 int evaluate(const sim::Scenario& scenario, const std::string& casebase, const Options& o) {
   const FieldModel field = FieldModel::standard();
   sim::Stepper stepper(field, scenario, /*camera=*/false);
-  probe::Cores cores = probe::make_cores(scenario, field, [&](const sim::RobotSpec& r) {
-    return r.id == "r1" ? learnt_config(casebase) : agent::AgentConfig::load(r.config);
-  });
+  probe::Cores cores = team_with_trainee(scenario, field, casebase);
   const std::size_t di = static_cast<std::size_t>(scenario.robot_index("r1"));
   int defended = 0;
   teleop::DemonstratorParams exact;
