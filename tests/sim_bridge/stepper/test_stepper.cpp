@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/core.hpp>
 #include <vector>
@@ -181,6 +182,7 @@ TEST(Stepper, RendersEachRobotsCameraFromTheTicksScene) {
   cv::Mat got, want;
   for (const std::uint64_t seed : {11u, 12u}) {
     stepper.reset_episode(seed);
+    std::fill(previous_pan.begin(), previous_pan.end(), 0.0);  // the head scan restarts
     for (int k = 0; k < 25; ++k) {
       stepper.sense();
       for (std::size_t i = 0; i < 3; ++i) {
@@ -218,11 +220,11 @@ TEST(Stepper, AnEpisodesImagesDependOnItsSeedNotOnTheEpisodesBefore) {
   const FieldModel field = FieldModel::standard();
   Stepper fresh(field, scenario), used(field, scenario);
   used.reset_episode(99);
-  for (int k = 0; k < 20; ++k) {
+  for (int k = 0; k < 17; ++k) {
     used.step([](std::size_t i, const SensingFrame&) { return command_for(i, 7); });
   }
-  // At 2.0 s the head's scan (period 2 s) is back where a fresh stepper's is, so the first
-  // frames' turn rates match; what remains is the noise and the world, from the seed alone.
+  // At 1.7 s the head's scan (period 2 s) is far from where a fresh stepper's starts: the
+  // first frame's blur must still be the fresh one's (no pan carried over from before).
   used.sense();
   fresh.reset_episode(42);
   used.reset_episode(42);

@@ -1,5 +1,7 @@
 #include "tacit/sim/stepper.hpp"
 
+#include <algorithm>
+
 namespace tacit::sim {
 
 Stepper::Stepper(const FieldModel& field, const Scenario& scenario)
@@ -21,6 +23,9 @@ Stepper::Stepper(const FieldModel& field, const Scenario& scenario, bool camera)
 void Stepper::reset_episode(std::uint64_t seed) {
   world_.reset_episode(seed);
   episode_seed_ = seed;
+  // The head starts its scan at 0 each episode: the first frame's blur must not come from
+  // the last frame of the episode before (or of the warm-up, whose length discovery sets).
+  std::fill(previous_pan_rad_.begin(), previous_pan_rad_.end(), 0.0);
 }
 
 void Stepper::sense() {
