@@ -15,7 +15,7 @@ behaviors:
 # (seed 1, 100 episodes: R1 ends parallel 0.84 without, 0.88 with; 0.92 with it and the move
 # in parallel retrained to push out by the wall; margins 0.2 and 0.45 gave 0.89).
 layers:
-  - override: {behavior: avoid, when: "obstacle_ahead(0.8)", wall_margin_m: 0.3, moving_direction: proposed}
+  - override: {behavior: avoid, when: "obstacle_ahead(0.8)", wall_margin_m: 0.3}
   - parallel:
       - {behavior: parallel}
 avoid_collision: {enabled: true}

@@ -123,18 +123,12 @@ std::unique_ptr<Arbiter> Arbiter::from_config(const ConfigNode& root) {
     } else if (kind[0] == "override") {
       l.kind = LayerKind::kOverride;
       const ConfigNode o = layer.child("override");
-      o.expect_only({"behavior", "when", "until", "wall_margin_m", "moving_direction"});
+      o.expect_only({"behavior", "when", "until", "wall_margin_m"});
       Entry e;
       e.behavior = behavior_at(o);
       e.when = condition_at(o, "when");
       if (o.has("until")) e.until = condition_at(o, "until");
       e.wall_margin_m = o.number_or("wall_margin_m", 0.0, 0.0, 1.0);
-      const auto direction = o.get_or<std::string>("moving_direction", "sent");
-      if (direction != "sent" && direction != "proposed") {
-        o.fail("moving_direction", "expected sent or proposed, not '" + direction + "'");
-      }
-      e.proposed_direction = direction == "proposed";
-      a->any_proposed_direction_ = a->any_proposed_direction_ || e.proposed_direction;
       l.entries.push_back(std::move(e));
     } else {
       // The key's own line (fail() would name its value's, the next line for a block list).
@@ -191,20 +185,16 @@ void Arbiter::update_state(const ConditionContext& context) const noexcept {
           ++s.step;
         }
         break;
-      case LayerKind::kOverride:
-        if (!layer.entries.front().proposed_direction) update_override(i, context);
+      case LayerKind::kOverride: {
+        const Entry& e = layer.entries.front();
+        if (!s.triggered) {
+          s.triggered = e.when.evaluate(context);
+        } else {
+          s.triggered = e.until ? !e.until->evaluate(context) : e.when.evaluate(context);
+        }
         break;
+      }
     }
-  }
-}
-
-void Arbiter::update_override(std::size_t layer, const ConditionContext& context) const noexcept {
-  const Entry& e = layers_[layer].entries.front();
-  LayerState& s = state_[layer];
-  if (!s.triggered) {
-    s.triggered = e.when.evaluate(context);
-  } else {
-    s.triggered = e.until ? !e.until->evaluate(context) : e.when.evaluate(context);
   }
 }
 
@@ -251,16 +241,6 @@ Decision Arbiter::blend(const world_model::WorldModel& world,
 Decision Arbiter::decide(const world_model::WorldModel& world) const noexcept {
   const ConditionContext context{world, moving_direction_rad(previous_forward_, previous_strafe_)};
   update_state(context);
-  std::optional<Decision> proposal;
-  if (any_proposed_direction_) {
-    proposal = blend(world, context);
-    const ConditionContext proposed{world, moving_direction_rad(proposal->forward, proposal->strafe)};
-    for (std::size_t i = 0; i < layers_.size(); ++i) {
-      if (layers_[i].kind == LayerKind::kOverride && layers_[i].entries.front().proposed_direction) {
-        update_override(i, proposed);
-      }
-    }
-  }
   std::optional<Decision> chosen;
   for (std::size_t i = 0; i < layers_.size() && !chosen; ++i) {
     LayerState& s = state_[i];
@@ -278,7 +258,7 @@ Decision Arbiter::decide(const world_model::WorldModel& world) const noexcept {
     }
     chosen = out.decision;
   }
-  Decision d = chosen ? *chosen : proposal ? *proposal : blend(world, context);
+  Decision d = chosen ? *chosen : blend(world, context);
   if (auto emergency = avoid_collision(world, d, avoid_, &avoid_state_)) d = *emergency;
   previous_forward_ = d.forward;
   previous_strafe_ = d.strafe;

@@ -37,12 +37,6 @@
 //     reversed) until it releases. Avoid object sees the obstacle only (Table I), not the
 //     wall, and steps away from the obstacle's side even where the wall leaves no room to
 //     pass; the upper layer, which knows the field, sends it round the open side.
-//     With `moving_direction: proposed` (default `sent`), that override's `when` and
-//     `until` see as the moving direction the one of the command the other layers propose
-//     this period (what the robot would do without the override), not the one of the
-//     command sent last period: once avoid object has stepped aside, the sent command no
-//     longer points at the obstacle, and judged by it the override released while the
-//     blend still led into the obstacle, so the two took turns every period.
 //     Otherwise the command is the weighted average, axis by axis, of the active parallel
 //     members and of each sequence's current step (`weight`, default 1); the action (kick,
 //     pass) is that of the heaviest active member proposing one (ties: the first listed).
@@ -99,7 +93,6 @@ class Arbiter final : public Controller {
     std::optional<Condition> back_when;  // sequence: back to the step before
     double weight = 1;                   // parallel and sequence
     double wall_margin_m = 0;            // override: take a walled step the other way
-    bool proposed_direction = false;     // override: moving direction of the blend, not sent
   };
   struct Layer {
     LayerKind kind = LayerKind::kParallel;
@@ -115,8 +108,6 @@ class Arbiter final : public Controller {
 
   Arbiter(const char* name, const AvoidCollisionParams& avoid) : name_(name), avoid_(avoid) {}
   void update_state(const ConditionContext& context) const noexcept;
-  // An override's `when`/`until` against `context`: triggers, or keeps or releases control.
-  void update_override(std::size_t layer, const ConditionContext& context) const noexcept;
   Decision blend(const world_model::WorldModel& world,
                  const ConditionContext& context) const noexcept;
 
@@ -124,7 +115,6 @@ class Arbiter final : public Controller {
   AvoidCollisionParams avoid_;
   std::vector<BoundBehavior> behaviors_;  // fixed after construction: decisions point into it
   std::vector<Layer> layers_;
-  bool any_proposed_direction_ = false;  // some override sets moving_direction: proposed
 
   // Run-time state carried from one period to the next. decide() stays const so callers
   // holding a const Controller keep working; one arbiter drives one robot, from one thread.
