@@ -70,25 +70,29 @@ TEST(Clustering, InputThresholdIsStrict) {
 
 TEST(Clustering, OutputThresholdIsStrictAndAboveItIsAConflict) {
   // Similar input, outputs exactly 0.25 apart: not similar -> kept and marked.
+  // Both sides are marked, each listing the other: the first case of a group is no more
+  // right than the later one.
   CaseBase cb = build({sample(100, 0, 0.5), sample(101, 0, 0.75)});
   ASSERT_EQ(ids(cb), (Ids{1, 2}));
-  EXPECT_EQ(cb.cases[0].review, ReviewFlag::kOk);
+  EXPECT_EQ(cb.cases[0].review, ReviewFlag::kConflictUnreviewed);
+  EXPECT_EQ(cb.cases[0].conflicts_with, (Ids{2}));
   EXPECT_EQ(cb.cases[1].review, ReviewFlag::kConflictUnreviewed);
   EXPECT_EQ(cb.cases[1].conflicts_with, (Ids{1}));
-  EXPECT_EQ(cb.counts.conflicts, 1u);
+  EXPECT_EQ(cb.counts.conflicts, 2u);
   // 0.125 apart: similar -> removed.
   cb = build({sample(100, 0, 0.5), sample(101, 0, 0.625)});
   EXPECT_EQ(ids(cb), (Ids{1}));
   EXPECT_EQ(cb.counts.conflicts, 0u);
   // Outputs are compared on every axis: turn differs.
   cb = build({sample(100, 0, 0.5, -0.5), sample(101, 0, 0.5, 0.5)});
-  EXPECT_EQ(cb.count(ReviewFlag::kConflictUnreviewed), 1u);
+  EXPECT_EQ(cb.count(ReviewFlag::kConflictUnreviewed), 2u);
 }
 
 TEST(Clustering, DifferentActionIsADifferentOutput) {
   EXPECT_EQ(output_distance({0.5, 0, 0, 0}, {0.5, 0, 0, 1}), kActionMismatchDistance);
   const CaseBase cb = build({sample(20, 0, 0.5, 0, 0), sample(20, 0, 0.5, 0, 1)});
   ASSERT_EQ(cb.cases.size(), 2u);
+  EXPECT_EQ(cb.cases[0].review, ReviewFlag::kConflictUnreviewed);
   EXPECT_EQ(cb.cases[1].review, ReviewFlag::kConflictUnreviewed);
 }
 
@@ -100,14 +104,15 @@ TEST(Clustering, DissimilarInputIsNeverAConflict) {
 
 // A conflict stays in the case-base and becomes a C0 itself:
 //   A (100, f=1), B (103, f=-1), C (106, f=-1)
-//   C0 = A: B is 3 away, output differs -> conflict with A; C is 6 away -> untouched.
+//   C0 = A: B is 3 away, output differs -> A and B conflict; C is 6 away -> untouched.
 //   C0 = B: C is 3 away, same output -> removed.
 TEST(Clustering, AConflictIsAlsoARepresentative) {
   const CaseBase cb = build({sample(100, 0, 1), sample(103, 0, -1), sample(106, 0, -1)});
   ASSERT_EQ(ids(cb), (Ids{1, 2}));
-  EXPECT_EQ(cb.cases[1].review, ReviewFlag::kConflictUnreviewed);
+  EXPECT_EQ(cb.cases[0].conflicts_with, (Ids{2}));
+  EXPECT_EQ(cb.cases[1].conflicts_with, (Ids{1}));
   EXPECT_EQ(cb.counts.clustered, 2u);
-  EXPECT_EQ(cb.counts.conflicts, 1u);
+  EXPECT_EQ(cb.counts.conflicts, 2u);
 }
 
 // A case similar in input to two earlier representatives with other outputs lists both.
@@ -116,7 +121,39 @@ TEST(Clustering, AConflictIsAlsoARepresentative) {
 TEST(Clustering, ConflictListsEveryRepresentative) {
   const CaseBase cb = build({sample(100, 0, 1), sample(106, 0, 0.5), sample(103, 0, -1)});
   ASSERT_EQ(ids(cb), (Ids{1, 2, 3}));
+  EXPECT_EQ(cb.cases[0].conflicts_with, (Ids{3}));
+  EXPECT_EQ(cb.cases[1].conflicts_with, (Ids{3}));
   EXPECT_EQ(cb.cases[2].conflicts_with, (Ids{1, 2}));
+}
+
+// A case's list holds the earlier cases it clashes with, then the later ones, ascending:
+//   A (100, f=1), B (103, f=-1), C (106, f=0.5), D (104, f=0.2)
+//   C0 = A: B conflict (3), C untouched (6), D conflict (4, outputs 0.8 apart).
+//   C0 = B: C conflict (3, 1.5 apart), D conflict (1, 1.2 apart).
+//   C0 = C: D conflict (2, 0.3 apart). C0 = D: nothing after it.
+TEST(Clustering, ListsHoldEarlierThenLaterPartners) {
+  const CaseBase cb =
+      build({sample(100, 0, 1), sample(103, 0, -1), sample(106, 0, 0.5), sample(104, 0, 0.2)});
+  ASSERT_EQ(ids(cb), (Ids{1, 2, 3, 4}));
+  EXPECT_EQ(cb.cases[0].conflicts_with, (Ids{2, 4}));
+  EXPECT_EQ(cb.cases[1].conflicts_with, (Ids{1, 3, 4}));
+  EXPECT_EQ(cb.cases[2].conflicts_with, (Ids{2, 4}));
+  EXPECT_EQ(cb.cases[3].conflicts_with, (Ids{1, 2, 3}));
+  EXPECT_EQ(cb.counts.conflicts, 4u);
+}
+
+// A conflict that a later representative removes leaves no mark on the case it clashed
+// with:
+//   A (100, f=1), D (106, f=-1), B (103, f=-1)
+//   C0 = A: D is 6 away -> untouched; B is 3 away, output differs -> conflict with A.
+//   C0 = D: B is 3 away, same output -> removed. A's only rival is gone: A is no conflict,
+//   and D (6 from A) never was.
+TEST(Clustering, ARemovedConflictLeavesNoMark) {
+  const CaseBase cb = build({sample(100, 0, 1), sample(106, 0, -1), sample(103, 0, -1)});
+  ASSERT_EQ(ids(cb), (Ids{1, 2}));
+  EXPECT_EQ(cb.count(ReviewFlag::kOk), 2u);
+  EXPECT_TRUE(cb.cases[0].conflicts_with.empty());
+  EXPECT_EQ(cb.counts.conflicts, 0u);
 }
 
 // A case marked as a conflict by one representative can still be removed by a later one
@@ -127,19 +164,22 @@ TEST(Clustering, ConflictListsEveryRepresentative) {
 TEST(Clustering, HandWorkedSequenceBothOrders) {
   CaseBase cb = build({sample(100, 0, 1), sample(104, 0, -1), sample(107, 0, -1)});
   ASSERT_EQ(ids(cb), (Ids{1, 2}));
+  EXPECT_EQ(cb.cases[0].conflicts_with, (Ids{2}));
   EXPECT_EQ(cb.cases[1].conflicts_with, (Ids{1}));
 
   cb = build({sample(104, 0, -1), sample(100, 0, 1), sample(107, 0, -1)});
   ASSERT_EQ(ids(cb), (Ids{1, 2}));
   EXPECT_EQ(cb.cases[0].inputs[0], 104);
   EXPECT_EQ(cb.cases[1].inputs[0], 100);
+  EXPECT_EQ(cb.cases[0].conflicts_with, (Ids{2}));
   EXPECT_EQ(cb.cases[1].review, ReviewFlag::kConflictUnreviewed);
 
   // A later duplicate of the conflict's output near A: A (100, f=1), B (102, f=-1),
-  // C (104, f=-1). C0 = A: B and C both conflicts. C0 = B: C removed.
+  // C (104, f=-1). C0 = A: B and C both conflicts. C0 = B: C removed, so A lists B only.
   cb = build({sample(100, 0, 1), sample(102, 0, -1), sample(104, 0, -1)});
   ASSERT_EQ(ids(cb), (Ids{1, 2}));
-  EXPECT_EQ(cb.counts.conflicts, 1u);
+  EXPECT_EQ(cb.cases[0].conflicts_with, (Ids{2}));
+  EXPECT_EQ(cb.counts.conflicts, 2u);
 }
 
 TEST(Clustering, AnglesWrapInDistances) {

@@ -93,7 +93,7 @@ void expect_same(const CaseBase& a, const CaseBase& b) {
 
 TEST(CaseBaseFile, RoundTripIsExact) {
   const CaseBase cb = sample_case_base();
-  ASSERT_EQ(cb.count(ReviewFlag::kConflictUnreviewed), 1u);
+  ASSERT_EQ(cb.count(ReviewFlag::kConflictUnreviewed), 2u);  // cases 1 and 2, each other's
   const std::string text = text_of(cb);
   expect_same(cb, parse_text(text));
   // And the text is what a person would expect to read.
@@ -104,6 +104,7 @@ TEST(CaseBaseFile, RoundTripIsExact) {
   EXPECT_NE(text.find("id,O_rho,O_theta,forward,strafe,turn,action,review,conflicts_with\n"),
             std::string::npos);
   EXPECT_NE(text.find("2,102,-10,-0.6,0.1,0,0,conflict-unreviewed,1\n"), std::string::npos);
+  EXPECT_NE(text.find(",0.8,0,-0.2,0,conflict-unreviewed,2\n"), std::string::npos) << text;
 }
 
 TEST(CaseBaseFile, EveryBehaviourRoundTrips) {

@@ -64,6 +64,7 @@ CaseBase build_case_base(Behavior b, std::span<const Sample> samples, const Buil
 
   // Greedy in-order clustering (see the header for the exact rule).
   std::vector<bool> removed(remaining.size(), false);
+  std::vector<std::vector<std::size_t>> later_partners(remaining.size());  // of each C0
   for (std::size_t i = 0; i < remaining.size(); ++i) {
     if (removed[i]) continue;
     const Case& c0 = remaining[i];
@@ -74,13 +75,22 @@ CaseBase build_case_base(Behavior b, std::span<const Sample> samples, const Buil
       if (output_distance(c0.output, cn.output) < cb.thresholds.output) {
         removed[j] = true;
       } else {
-        cn.review = ReviewFlag::kConflictUnreviewed;
         cn.conflicts_with.push_back(c0.id);
+        later_partners[i].push_back(j);
       }
     }
   }
+  // Both sides of a conflict are marked: C0 lists the later cases it clashes with that are
+  // still there (one can be removed by a later C0 whose output it shares), after the earlier
+  // ones. A case-base's conflicts are always between cases still in it.
   for (std::size_t i = 0; i < remaining.size(); ++i) {
-    if (!removed[i]) cb.cases.push_back(std::move(remaining[i]));
+    if (removed[i]) continue;
+    Case& c = remaining[i];
+    for (std::size_t j : later_partners[i]) {
+      if (!removed[j]) c.conflicts_with.push_back(remaining[j].id);
+    }
+    if (!c.conflicts_with.empty()) c.review = ReviewFlag::kConflictUnreviewed;
+    cb.cases.push_back(std::move(c));
   }
   cb.counts.clustered = cb.cases.size();
   cb.counts.conflicts = cb.count(ReviewFlag::kConflictUnreviewed);

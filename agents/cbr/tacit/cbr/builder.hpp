@@ -1,7 +1,7 @@
 #pragma once
 // Case-base extraction (sec. III-D): raw (input, output) samples in log order -> drop
-// null outputs -> greedy in-order Chebyshev clustering -> cases, with the ones whose input
-// is similar to an earlier case's but whose output is not marked for supervised review.
+// null outputs -> greedy in-order Chebyshev clustering -> cases, with each pair whose inputs
+// are similar but whose outputs are not marked for supervised review, both of them.
 //
 // The paper's words, made exact here:
 //  * "null output": every axis |x| < null_epsilon (0.05, the residue a joystick leaves
@@ -14,9 +14,15 @@
 //    and cases that do not are never merged.
 //  * Clustering: take the first remaining case C0; for every later remaining case Cn with
 //    input distance < input threshold: if the output distance < output threshold, remove
-//    Cn; otherwise keep Cn and mark it a conflict with C0. Then take the next remaining case
-//    (conflicts included) as C0, and so on to the end. Order matters: the first case of a
-//    group represents it.
+//    Cn; otherwise keep Cn and mark Cn and C0 conflicts with each other. Then take the next
+//    remaining case (conflicts included) as C0, and so on to the end. Order matters: the
+//    first case of a group represents it. A conflict that a later C0 removes (it shares that
+//    C0's output) is struck from the lists of the cases it clashed with, and a case whose
+//    list is then empty is no conflict: every listed partner is in the case-base.
+//  * Why both sides: the first case of a group is no more right than a later one that
+//    clashes with it (it may stand for fewer samples, or come from a run in which the
+//    robot's belief was off); marking only the later one left a person (or a review policy)
+//    no way to drop the first.
 
 #include <cstdint>
 #include <span>

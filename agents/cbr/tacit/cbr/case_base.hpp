@@ -12,13 +12,13 @@
 //   # log: logs/get_object.csv (robot r2, ...)        (provenance; zero or more, free text)
 //   # outputs: ...                                    (a reminder for the reader; ignored)
 //   id,O_rho,O_theta,forward,strafe,turn,action,review,conflicts_with
-//   1,35.2,-12.5,0.8,0,-0.2,0,ok,-
+//   1,35.2,-12.5,0.8,0,-0.2,0,conflict-unreviewed,7
 //   7,36,-10,-0.6,0.1,0,0,conflict-unreviewed,1
 //
 // `scale` divides an input before retrieval's Euclidean distance (the clustering
 // thresholds work on unscaled paper units, as in the paper). `conflicts_with` lists the
-// ids of earlier cases whose input is similar but whose output is not ('-' for none,
-// ids separated by ';').
+// ids of the other cases (earlier or later) whose input is similar but whose output is not
+// ('-' for none, ids separated by ';'); the builder marks both cases of each such pair.
 
 #include <cstddef>
 #include <cstdint>
@@ -66,7 +66,7 @@ struct Case {
   InputVector inputs;    // paper units; angle inputs in [-180, 180)
   Output output;
   ReviewFlag review = ReviewFlag::kOk;
-  std::vector<std::uint64_t> conflicts_with;  // earlier case ids (see file comment)
+  std::vector<std::uint64_t> conflicts_with;  // the other side's case ids (see file comment)
 };
 
 // Bounds that keep retrieval's scaled distances finite (a case-base outside them is refused

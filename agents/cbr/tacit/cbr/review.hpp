@@ -16,7 +16,7 @@ enum class ReviewPolicy {
   kKeepAll,    // keep every conflict
   kDropAll,    // drop every conflict
   kKeepFirst,  // in file (= log) order, keep a conflict only if none of the cases it
-               // conflicts with is still in the case-base: of each group of mutually
+               // conflicts with has been kept before it: of each group of mutually
                // conflicting cases the first one seen stays
 };
 std::optional<ReviewPolicy> parse_review_policy(std::string_view name);  // "keep-all", ...
