@@ -58,6 +58,7 @@ struct BuildArgs {
   double output_threshold = cbr::Thresholds{}.output;
   std::vector<std::string> scales;  // NAME=VALUE
   double max_sigma_m = casebase::LogFilter{}.max_position_sigma_m;
+  double command_lag_s = 0;
 };
 
 int run_build(const BuildArgs& a) {
@@ -101,7 +102,8 @@ int run_build(const BuildArgs& a) {
   casebase::BuildReport report;
   try {
     report = casebase::build_from_logs(a.logs, *behavior, opt,
-                                       casebase::LogFilter{.max_position_sigma_m = a.max_sigma_m});
+                                       casebase::LogFilter{.max_position_sigma_m = a.max_sigma_m,
+                                                           .command_lag_s = a.command_lag_s});
   } catch (const training::LogError& e) {
     throw BadInput(e.what());
   } catch (const casebase::BuildError& e) {
@@ -232,6 +234,11 @@ int main(int argc, char** argv) {
                    "skip records whose own position sigma is above this (m): the robot did not "
                    "know where it was yet")
       ->check(CLI::Range(0.0, 100.0));
+  build_cmd
+      ->add_option("--command-lag-s", build.command_lag_s,
+                   "the trainer's reaction time (s): each command is paired with what the robot "
+                   "perceived this long before it, in the same episode (default 0)")
+      ->check(CLI::Range(0.0, 5.0));
   build_cmd->add_option("--scale", build.scales,
                         "NAME=VALUE: retrieval divides input NAME by VALUE (default 1)");
 

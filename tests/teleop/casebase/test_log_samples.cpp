@@ -194,5 +194,49 @@ TEST(LogSamples, MoveInParallelDefendAndSidelineBindings) {
   EXPECT_DOUBLE_EQ(s[0].inputs[1], -20);
 }
 
+// command_lag_s pairs each command with the perception of the record that long before it in
+// the same episode: the fixture's robot moves 1 cm a record (rho 150, 149, ...), so with a
+// 0.3 s lag the command of record 4 gets record 1's rho 150; the first 3 records of each
+// episode have no earlier perception and are no samples, nor is one whose earlier record
+// lost the ball.
+TEST(LogSamples, CommandLagPairsACommandWithTheEarlierPerception) {
+  TempDir dir;
+  const std::string path = dir.file("lag.csv");
+  {
+    training::TrainingLogWriter w(path, testing::header("get_object", {{"object", "ball"}}));
+    for (int i = 0; i < 12; ++i) {
+      training::TrainingRecord r;
+      r.seq = static_cast<std::uint64_t>(i + 1);
+      r.episode = i < 8 ? 1 : 2;
+      r.stamp_s = 0.1 * ((i < 8 ? i : i - 8) + 1);
+      r.robot = {-0.5 + 0.01 * i, 0, 0};
+      r.ball = {i != 1, 1.0, 0.0};  // record 2 lost the ball
+      r.forward = 0.01 * (i + 1);   // record n says 0.0n
+      w.append(r);
+    }
+  }
+  const training::TrainingLog log = training::read_training_log(path);
+  LogUse use;
+  const auto s =
+      samples_from_log(log, cbr::Behavior::kGetObject, use, 1, LogFilter{.command_lag_s = 0.3});
+  // Episode 1: records 4..8 answer 1..5, but record 5's perception (record 2) lost the ball.
+  // Episode 2: records 12 answers 9.
+  ASSERT_EQ(s.size(), 5u);
+  EXPECT_EQ(use.unpaired, 6u);
+  EXPECT_EQ(use.skipped, 7u);
+  EXPECT_EQ(s[0].id, 4u);
+  EXPECT_DOUBLE_EQ(s[0].inputs[0], 150);  // record 1's
+  EXPECT_DOUBLE_EQ(s[0].output.forward, 0.04);
+  EXPECT_EQ(s[1].id, 6u);
+  EXPECT_DOUBLE_EQ(s[1].inputs[0], 148);  // record 3's
+  EXPECT_EQ(s[4].id, 12u);
+  EXPECT_DOUBLE_EQ(s[4].inputs[0], 142);  // record 9's, not episode 1's
+  EXPECT_DOUBLE_EQ(s[4].output.forward, 0.12);
+  EXPECT_NE(use.provenance.find("each command paired with the perception 0.3 s before it (6 "
+                                "without one)"),
+            std::string::npos)
+      << use.provenance;
+}
+
 }  // namespace
 }  // namespace tacit::casebase

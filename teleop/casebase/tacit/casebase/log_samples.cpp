@@ -88,8 +88,26 @@ std::vector<cbr::Sample> samples_from_log(const training::TrainingLog& log, cbr:
   use.torn_lines = log.torn_lines;
   std::vector<cbr::Sample> samples;
   samples.reserve(log.records.size());
+  const bool lagged = filter.command_lag_s > 0;
+  std::size_t seen = 0;  // lagged: the record whose perception the command answers, or later
   for (std::size_t i = 0; i < log.records.size(); ++i) {
-    const TrainingRecord& r = log.records[i];
+    const TrainingRecord& command = log.records[i];
+    std::size_t at = i;
+    if (lagged) {
+      constexpr double kStampTolerance_s = 1e-3;
+      const double want = command.stamp_s - filter.command_lag_s;
+      while (seen < i && (log.records[seen].episode != command.episode ||
+                          log.records[seen].stamp_s < want - kStampTolerance_s)) {
+        ++seen;
+      }
+      if (seen == i || std::abs(log.records[seen].stamp_s - want) > kStampTolerance_s) {
+        ++use.unpaired;
+        ++use.skipped;
+        continue;
+      }
+      at = seen;
+    }
+    const TrainingRecord& r = log.records[at];
     const bool objects_valid =
         (!bind.object1 || (r.*bind.object1).valid) && (!bind.object2 || (r.*bind.object2).valid);
     if (!objects_valid || !std::isfinite(r.robot.x) || !std::isfinite(r.robot.y) ||
@@ -114,8 +132,8 @@ std::vector<cbr::Sample> samples_from_log(const training::TrainingLog& log, cbr:
       sample.inputs[k] = round_to(sample.inputs[k], 100);
       if (specs[k].angle) sample.inputs[k] = cbr::wrap_deg(sample.inputs[k]);
     }
-    sample.output = {round_to(r.forward, 1000), round_to(r.strafe, 1000), round_to(r.turn, 1000),
-                     r.action};
+    sample.output = {round_to(command.forward, 1000), round_to(command.strafe, 1000),
+                     round_to(command.turn, 1000), command.action};
     samples.push_back(sample);
   }
   use.used = samples.size();
@@ -125,7 +143,12 @@ std::vector<cbr::Sample> samples_from_log(const training::TrainingLog& log, cbr:
                    ", " + std::to_string(use.records) + " records, " + std::to_string(use.used) +
                    " used, " + std::to_string(use.skipped) + " skipped without their objects, " +
                    std::to_string(use.bad_lines) + " malformed lines, " +
-                   std::to_string(use.torn_lines) + " torn)";
+                   std::to_string(use.torn_lines) + " torn" +
+                   (lagged ? ", each command paired with the perception " +
+                                 cbr::format_number(filter.command_lag_s) + " s before it (" +
+                                 std::to_string(use.unpaired) + " without one)"
+                           : std::string()) +
+                   ")";
   return samples;
 }
 

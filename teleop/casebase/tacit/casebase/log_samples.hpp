@@ -45,6 +45,12 @@ Bindings resolve_bindings(const training::TrainingLog& log, cbr::Behavior b);
 
 struct LogFilter {
   double max_position_sigma_m = 0.10;  // records with a vaguer own pose are skipped
+  // The trainer's reaction time: a record's command answers what the robot perceived this
+  // long before, so its sample takes its inputs from that earlier record of the same
+  // episode (the record stamped command_lag_s earlier, to within 1 ms). 0: the record's own
+  // perception. A command with no such record (an episode's first moments) is no sample;
+  // nor is one whose earlier record lacks its objects or a converged pose.
+  double command_lag_s = 0;
 };
 
 struct LogUse {
@@ -53,6 +59,7 @@ struct LogUse {
   std::size_t used = 0;         // records that became samples
   std::size_t skipped = 0;      // bound object not valid (or pose not finite)
   std::size_t unlocalised = 0;  // own pose too uncertain (LogFilter)
+  std::size_t unpaired = 0;     // no record command_lag_s before in the episode (in skipped)
   std::size_t bad_lines = 0;
   int torn_lines = 0;
   std::string provenance;  // the case-base header's line for this log

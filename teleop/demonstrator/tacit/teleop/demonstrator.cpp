@@ -242,12 +242,17 @@ DemoCommand Demonstrator::policy(const TruthSnapshot& seen) {
       break;
     }
     case Behavior::kDefendObject: {
-      // Stand between the attacker and our goal, facing the attacker (Fig. 2e).
+      // Stand between the attacker and our goal, facing the attacker (Fig. 2e), kGuard of the
+      // way out from the goal: near the goal the guard point moves little as the attacker
+      // moves (the trainer keeps up with it) and a small miss still covers the goal. On the
+      // robot's belief, eval_defend_object 50 ep (tests/agents/probe/defend_probe, the trainer
+      // driving): 0.4 defended 38 and 42 (seeds 1, 2), 0.3 44 and 47; 0.55 10 and 17.
+      constexpr double kGuard = 0.3;
       const Vec2 own_goal = field_.own_goal(seen.team);
       const Pose2* attacker = nearest(seen.opponents, own_goal);
       if (!attacker) break;
       const Vec2 a = attacker->position();
-      Vec2 guard = own_goal + 0.4 * (a - own_goal);
+      Vec2 guard = own_goal + kGuard * (a - own_goal);
       guard.x = std::clamp(guard.x, -field_.half_length() + 0.15, field_.half_length() - 0.15);
       c = steer_to(me, guard, (a - me.position()).angle(), 1.0);
       break;
