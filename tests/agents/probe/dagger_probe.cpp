@@ -69,6 +69,9 @@ probe::Cores team_with_trainee(const sim::Scenario& scenario, const FieldModel& 
 
 struct Options {
   double demo_s = 300, round_s = 300, takeover = 0.3, beta = 0;
+  // Each command paired with the perception it answers, as deploy/tacit train builds defend
+  // object (tacit-casebase build --command-lag-s 0.3); 0: the record's own perception.
+  double command_lag_s = 0.3;
   int rounds = 3, episodes = 50;
   bool lag = false;  // the trainer sees the belief of the tick before, as tacit-teleop does
   long long seed = 1, train_seed = 1;
@@ -178,7 +181,8 @@ std::string build(const std::vector<std::string>& logs, const Options& o, int ro
     std::reverse(ordered.begin() + 1, ordered.end()),
         std::rotate(ordered.begin(), ordered.begin() + 1, ordered.end());
   casebase::BuildReport rep =
-      casebase::build_from_logs(ordered, cbr::Behavior::kDefendObject, cbr::BuildOptions{});
+      casebase::build_from_logs(ordered, cbr::Behavior::kDefendObject, cbr::BuildOptions{},
+                                casebase::LogFilter{.command_lag_s = o.command_lag_s});
   const auto s = cbr::apply_review_policy(rep.case_base, *cbr::parse_review_policy(o.review));
   const std::string path = o.out + "/cb_" + std::to_string(round) + ".csv";
   cbr::write_case_base(path, rep.case_base);
@@ -247,6 +251,8 @@ int main(int argc, char** argv) {
   app.add_option("--rounds", o.rounds);
   app.add_option("--takeover", o.takeover);
   app.add_option("--beta", o.beta);
+  app.add_option("--command-lag-s", o.command_lag_s, "as tacit-casebase build's")
+      ->check(CLI::Range(0.0, 5.0));
   app.add_option("--episodes", o.episodes);
   app.add_option("--seed", o.seed, "the eval's seed");
   app.add_option("--train-seed", o.train_seed, "the trainer's seed");
