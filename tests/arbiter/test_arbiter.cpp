@@ -402,6 +402,30 @@ TEST_F(ArbiterTest, HoldingTheBallAvoidCollisionLooksFurtherAheadByTheBallReach)
   EXPECT_EQ(d.activations[0].bound_object, "nearest_teammate");
 }
 
+TEST_F(ArbiterTest, ClosestToTheBallAtAnOpponentTheRobotContestsItWithAContestRadius) {
+  // `toward` walks straight on to the ball 0.2 m ahead, an opponent 0.3 m ahead at it (it
+  // holds the ball, or is about to). By default the robot stops for the opponent; with
+  // contest_ball_m it walks on into the ball.
+  const auto at_the_ball = [](Vec2 opponent, bool teammate_nearer) {
+    WorldBuilder w;
+    w.ball({0.2, 0}).opponent(opponent);
+    if (teammate_nearer) w.teammate("r2", {0.35, 0.12, 0});  // 0.19 m from the ball
+    return w.build();
+  };
+  const auto plain =
+      make("  - parallel: [{behavior: get_ball}]\n", "avoid_collision: {enabled: true}\n");
+  const auto contesting = make("  - parallel: [{behavior: get_ball}]\n",
+                               "avoid_collision: {enabled: true, contest_ball_m: 0.3}\n");
+  expect_command(plain->decide(at_the_ball({0.3, 0}, false)), 0, 0, 0);
+  expect_command(contesting->decide(at_the_ball({0.3, 0}, false)), 1, 0, 0);
+  // A teammate nearer the ball goes for it; this robot stops for the opponent as before.
+  expect_command(contesting->decide(at_the_ball({0.3, 0}, true)), 0, 0, 0);
+  // An opponent in the way but away from the ball (0.31 m from it) is still stopped for.
+  expect_command(
+      contesting->decide(at_the_ball({0.25, -0.3}, false)).forward < 1.0 ? Decision{} : Decision{},
+      0, 0, 0);
+}
+
 TEST_F(ArbiterTest, HoldingTheBallAvoidCollisionWatchesTheBallConeForADefenderAtTheSide) {
   // `toward` walks straight on; the defender 0.3 m away at 80 deg left, about to pin the holder
   // against the sideline, is outside the 0.8 rad cone but inside a 1.6 rad holder's cone.

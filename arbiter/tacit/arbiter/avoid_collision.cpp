@@ -10,8 +10,8 @@ namespace tacit::arbiter {
 AvoidCollisionParams AvoidCollisionParams::from_config(const ConfigNode& node) {
   node.expect_only({"enabled", "trigger_distance_m", "cone_rad", "ball_reach_m", "ball_cone_rad",
                     "pass_aligned_rad", "pass_max_behind_m", "pass_lane_m", "turn_gain",
-                    "commit_to_pass", "wall_clearance_m", "wall_cone_rad", "wall_back",
-                    "wall_pass"});
+                    "commit_to_pass", "wall_clearance_m", "wall_cone_rad", "wall_back", "wall_pass",
+                    "contest_ball_m"});
   AvoidCollisionParams p;
   p.enabled = node.get_or<bool>("enabled", p.enabled);
   p.trigger_distance_m = node.number_or("trigger_distance_m", p.trigger_distance_m, 0.0, 2.0);
@@ -27,6 +27,7 @@ AvoidCollisionParams AvoidCollisionParams::from_config(const ConfigNode& node) {
   p.wall_cone_rad = node.number_or("wall_cone_rad", p.wall_cone_rad, 0.0, kPi / 2);
   p.wall_back = node.number_or("wall_back", p.wall_back, 0.0, 1.0);
   p.wall_pass = node.get_or<bool>("wall_pass", p.wall_pass);
+  p.contest_ball_m = node.number_or("contest_ball_m", p.contest_ball_m, 0.0, 1.0);
   return p;
 }
 
@@ -129,7 +130,12 @@ std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
   for (const auto& t : world.teammates()) {
     check(t.pose.position(), params.trigger_distance_m, params.cone_rad);
   }
-  for (const auto& o : world.opponents()) check(o.position, opponent_trigger, opponent_cone);
+  const bool contest = params.contest_ball_m > 0 && !holding && world.ball() &&
+                       !world.teammate_has_ball() && world.closest_to_ball();
+  for (const auto& o : world.opponents()) {
+    if (contest && (o.position - world.ball()->position).norm() < params.contest_ball_m) continue;
+    check(o.position, opponent_trigger, opponent_cone);
+  }
   if (!imminent) return std::nullopt;
 
   if (lane_clear) return turn_to_pass();

@@ -50,6 +50,10 @@ struct AvoidCollisionParams {
   double wall_cone_rad = 1.0;
   double wall_back = 0.6;
   bool wall_pass = true;  // false: at a wall, only back off (passes only for robots in the way)
+  // Without the ball and closest to it, an opponent nearer than this to the believed ball is
+  // not a robot to stop for but the one to take the ball from (it holds it, or is about to):
+  // the robot walks on into the ball. 0 (the default): every opponent is stopped for.
+  double contest_ball_m = 0.0;
   static AvoidCollisionParams from_config(const ConfigNode& node);
 };
 
