@@ -431,6 +431,71 @@ TEST(ParticleFilterPredict, SlippingParticlesStillFollowAWalkingRobot) {
   }
 }
 
+// A walker pressed into a corner, facing it, seeing no landmark (its view is the walls): its
+// legs report a step forward every period. The walls stop it, so the belief must too.
+double distance_walked_off(const ParticleFilterParams& params) {
+  const FieldModel field = FieldModel::standard();
+  const Pose2 truth{field.half_length() - 0.16, field.half_width() - 0.12, kPi / 4};
+  ParticleFilter pf(field, params);
+  pf.reset_around(truth, 0.02, 0.02);
+  for (int k = 0; k < 50; ++k) pf.predict({0.025, 0.0, 0.0});
+  return position_error(pf.estimate().pose, truth);
+}
+
+TEST(ParticleFilterPredict, WallsStopTheCloudAsTheyStopTheRobot) {
+  ParticleFilterParams free_to_leave = params_with_seed(21);
+  free_to_leave.confine_to_field = false;
+  const double unconfined = distance_walked_off(free_to_leave);
+  const double confined = distance_walked_off(params_with_seed(21));
+  // 5 s at full speed: 1.25 m through the walls without the field's bounds; with them the
+  // cloud stays in the corner the robot is stuck in.
+  EXPECT_GT(unconfined, 1.0);
+  EXPECT_LT(confined, 0.10);
+
+  const FieldModel field = FieldModel::standard();
+  const ParticleFilterParams p = params_with_seed(22);
+  ParticleFilter pf(field, p);
+  pf.reset_uniform();
+  for (int k = 0; k < 100; ++k) pf.predict({0.05, 0.02, 0.1});
+  const float x_goal =
+      static_cast<float>(field.half_length() + field.goal_depth_m - p.wall_clearance_m);
+  const float y_max = static_cast<float>(field.half_width() - p.wall_clearance_m);
+  EXPECT_LE(pf.xs().abs().maxCoeff(), x_goal + 1e-6f);
+  EXPECT_LE(pf.ys().abs().maxCoeff(), y_max + 1e-6f);
+  // Beyond a goal line only inside the mouth (the goal is open, its posts are not).
+  const float x_line = static_cast<float>(field.half_length() - p.wall_clearance_m);
+  const float mouth = static_cast<float>(0.5 * field.goal_width_m - p.wall_clearance_m);
+  for (int i = 0; i < pf.size(); ++i) {
+    if (std::abs(pf.xs()[i]) > x_line + 1e-6f) {
+      ASSERT_LE(std::abs(pf.ys()[i]), mouth + 1e-6f) << "particle " << i;
+    }
+  }
+}
+
+TEST(ParticleFilterPredict, WallsKeepTheMotionAlongThem) {
+  // Walking along the +y wall, inside the clearance band's edge: the bound does not slow it.
+  const FieldModel field = FieldModel::standard();
+  ParticleFilter pf(field, params_with_seed(23));
+  Pose2 truth{-0.5, field.half_width() - 0.10, 0.0};
+  pf.reset_around(truth, 0.001, 0.001);
+  for (int k = 0; k < 20; ++k) {
+    pf.predict({0.025, 0.0, 0.0});
+    truth = truth.compose({0.025, 0.0, 0.0});
+  }
+  EXPECT_NEAR(pf.estimate().pose.x, truth.x, 0.02);
+  EXPECT_LE(pf.estimate().pose.y, field.half_width() - pf.params().wall_clearance_m + 1e-6);
+}
+
+// A robot driven into the goal stops at the goal's back, not before the goal line.
+TEST(ParticleFilterPredict, GoalMouthsAreOpen) {
+  const FieldModel field = FieldModel::standard();
+  ParticleFilter pf(field, params_with_seed(24));
+  pf.reset_around({field.half_length() - 0.2, 0.0, 0.0}, 0.001, 0.001);
+  for (int k = 0; k < 30; ++k) pf.predict({0.025, 0.0, 0.0});
+  EXPECT_NEAR(pf.estimate().pose.x,
+              field.half_length() + field.goal_depth_m - pf.params().wall_clearance_m, 0.01);
+}
+
 // --- 5. configuration -------------------------------------------------------------------------
 
 TEST(ParticleFilterParams, FromConfigAcceptsValidMap) {
@@ -443,6 +508,8 @@ alpha_fast: 0.25
 max_injection_fraction: 0.1
 odom_slip_fraction: 0.5
 odom_slip_min_scale: -1
+confine_to_field: false
+wall_clearance_m: 0.12
 seed: 99
 )",
                                                   "pf.yaml");
@@ -455,6 +522,8 @@ seed: 99
   EXPECT_DOUBLE_EQ(p.max_injection_fraction, 0.1);
   EXPECT_DOUBLE_EQ(p.odom_slip_fraction, 0.5);
   EXPECT_DOUBLE_EQ(p.odom_slip_min_scale, -1.0);
+  EXPECT_FALSE(p.confine_to_field);
+  EXPECT_DOUBLE_EQ(p.wall_clearance_m, 0.12);
   EXPECT_EQ(p.seed, 99u);
   // Keys left out keep their defaults.
   const ParticleFilterParams d;
@@ -493,6 +562,8 @@ TEST(ParticleFilterParams, FromConfigRejectsBadValues) {
   expect_rejected("seed: -3\n", "seed");
   expect_rejected("odom_slip_fraction: 1.5\n", "odom_slip_fraction");
   expect_rejected("odom_slip_min_scale: -2\n", "odom_slip_min_scale");
+  expect_rejected("wall_clearance_m: -0.1\n", "wall_clearance_m");
+  expect_rejected("confine_to_field: maybe\n", "confine_to_field");
 }
 
 TEST(ParticleFilterParams, FromConfigRejectsUnknownKey) {

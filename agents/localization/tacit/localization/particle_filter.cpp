@@ -46,12 +46,26 @@ constexpr float kTwoPowMinus24 = 1.0f / 16777216.0f;
 // Parameters
 
 ParticleFilterParams ParticleFilterParams::from_config(const ConfigNode& node) {
-  node.expect_only({"num_particles", "odom_trans_sigma_per_m", "odom_rot_sigma_per_rad",
-                    "odom_rot_sigma_per_m", "odom_min_trans_sigma_m", "odom_min_rot_sigma_rad",
-                    "range_sigma_fraction", "range_sigma_min_m", "bearing_sigma_rad", "alpha_slow",
-                    "alpha_fast", "max_injection_fraction", "resample_ess_fraction",
-                    "odom_slip_fraction", "odom_slip_min_scale", "odom_slip_contact_m",
-                    "odom_slip_wall_m", "seed"});
+  node.expect_only({"num_particles",
+                    "odom_trans_sigma_per_m",
+                    "odom_rot_sigma_per_rad",
+                    "odom_rot_sigma_per_m",
+                    "odom_min_trans_sigma_m",
+                    "odom_min_rot_sigma_rad",
+                    "range_sigma_fraction",
+                    "range_sigma_min_m",
+                    "bearing_sigma_rad",
+                    "alpha_slow",
+                    "alpha_fast",
+                    "max_injection_fraction",
+                    "resample_ess_fraction",
+                    "odom_slip_fraction",
+                    "odom_slip_min_scale",
+                    "odom_slip_contact_m",
+                    "odom_slip_wall_m",
+                    "confine_to_field",
+                    "wall_clearance_m",
+                    "seed"});
   ParticleFilterParams p;
   const double n = node.number_or("num_particles", p.num_particles, 10, 100000);
   if (n != std::floor(n)) node.fail("num_particles", "must be a whole number");
@@ -81,6 +95,8 @@ ParticleFilterParams ParticleFilterParams::from_config(const ConfigNode& node) {
   p.odom_slip_min_scale = node.number_or("odom_slip_min_scale", p.odom_slip_min_scale, -1, 1);
   p.odom_slip_contact_m = node.number_or("odom_slip_contact_m", p.odom_slip_contact_m, 0, 5);
   p.odom_slip_wall_m = node.number_or("odom_slip_wall_m", p.odom_slip_wall_m, 0, 5);
+  p.confine_to_field = node.get_or<bool>("confine_to_field", p.confine_to_field);
+  p.wall_clearance_m = node.number_or("wall_clearance_m", p.wall_clearance_m, 0, 0.5);
   p.seed = node.get_or<std::uint64_t>("seed", p.seed);
   return p;
 }
@@ -234,6 +250,23 @@ void ParticleFilter::predict(const Pose2& odometry_delta, bool may_slip) {
   x_ += cos_ * lx_ - sin_ * ly_;
   y_ += sin_ * lx_ + cos_ * ly_;
   wrap_in_place(theta_);
+  if (params_.confine_to_field) confine_to_field();
+}
+
+void ParticleFilter::confine_to_field() {
+  // A particle the step took into a wall stops at it (keeping the motion along the wall),
+  // as the robot does. The goal mouths are open: a centre may go in up to the goal's depth.
+  const float m = static_cast<float>(params_.wall_clearance_m);
+  const float y_max = static_cast<float>(field_.half_width()) - m;
+  const float x_max = static_cast<float>(field_.half_length()) - m;
+  const float x_goal = static_cast<float>(field_.half_length() + field_.goal_depth_m) - m;
+  const float mouth = static_cast<float>(0.5 * field_.goal_width_m) - m;
+  y_ = y_.min(y_max).max(-y_max);
+  if (mouth > 0) {
+    x_ = (y_.abs() <= mouth).select(x_.min(x_goal).max(-x_goal), x_.min(x_max).max(-x_max));
+  } else {
+    x_ = x_.min(x_max).max(-x_max);
+  }
 }
 
 // ---------------------------------------------------------------------------------------

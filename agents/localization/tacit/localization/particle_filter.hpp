@@ -42,6 +42,13 @@ struct ParticleFilterParams {
   double odom_slip_min_scale = 0.0;
   double odom_slip_contact_m = 0.0;
   double odom_slip_wall_m = 0.2;
+  // The walls stop a walker whatever its legs report: after each motion update every particle
+  // is held inside the field, its centre at least wall_clearance_m (half the body's width) off
+  // a wall, or inside a goal mouth as far as the goal's depth lets it. Without it a robot
+  // pressed into a wall or a corner, walking on the spot and seeing no landmark, believes it
+  // walks on through the wall (metres off the field after seconds).
+  bool confine_to_field = true;
+  double wall_clearance_m = 0.09;
   std::uint64_t seed = 1;  // RNG seed (runs are reproducible)
 
   // Reads `node` (every key optional); throws ConfigError naming file, line and key.
@@ -104,6 +111,8 @@ class ParticleFilter {
   void resample(int num_injected, float log_mean_likelihood,
                 std::span<const LandmarkObservation> observations);
   void set_uniform_weights();
+  // Holds every particle inside the space a robot centre can occupy (confine_to_field).
+  void confine_to_field();
 
   FieldModel field_;
   ParticleFilterParams params_;
