@@ -16,6 +16,9 @@
 # contest_ball_m) but walks on into the ball: a defender holding the ball otherwise stands with
 # it until the timeout, the attacker stopped in front of it (10 of 30 failures of 100 episodes,
 # seed 1, ended so).
+# Holding the ball within 0.6 m of the enemy goal, the robot does not step aside for the
+# defender (avoid object) but pushes on to the goal: stepping aside there, avoid object, avoid
+# collision and go sideline took turns in front of a keeper standing in the goal mouth.
 # (avoid_collision's ball_reach_m, 0 here, makes a ball holder look further ahead: against a
 # defender that goes for the ball 0.35 m helps, against this one it costs goals; see README.)
 controller: arbiter
@@ -26,7 +29,7 @@ behaviors:
   sideline: {name: go_sideline, casebase: casebases/go_sideline.csv}
   get_goal: {name: get_object, casebase: casebases/get_object.csv, bind: {object: enemy_goal}}
 layers:
-  - override: {behavior: avoid, when: "obstacle_ahead(0.5) and not (closest_to_ball and enemy_has_ball(0.3))"}
+  - override: {behavior: avoid, when: "obstacle_ahead(0.5) and not (closest_to_ball and enemy_has_ball(0.3)) and not (has_ball and goal_within(0.6))"}
   - parallel:
       - {behavior: parallel, when: "not has_ball and ball_known and not closest_to_ball"}
       - {behavior: get_ball, when: "not has_ball and (closest_to_ball or not ball_known)"}
