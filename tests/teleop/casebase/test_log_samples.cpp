@@ -80,10 +80,10 @@ std::vector<std::uint64_t> ids(const cbr::CaseBase& cb, bool conflicts_only = fa
 // Log a: 20 records, rho 150..131, forward 1 above 140 and 0.5 from 140 down.
 // Log b: 40 records, rho 150..111, forward 1 above 130 and 0.5 from 130 down.
 // a then b (ids a: 1..20, b: 21..60): a's representatives 150, 145 (f 1), 140, 135 (f 0.5)
-// stay; b's f=1 cases at 140 and 135 collide with them and become conflicts (31, 36); b's
-// cases from 130 down are new. b then a (b: 1..40, a: 41..60): now a's f=0.5 cases at
-// 140 and 135 are the conflicts (51, 56), and a's 134..131 go, taken by b's 130 (same
-// output, 4 cm or less away).
+// stay; b's f=1 cases at 140 and 135 collide with them and become conflicts (31, 36), both
+// sides marked (11, 16 too); b's cases from 130 down are new. b then a (b: 1..40, a: 41..60):
+// now a's f=0.5 cases at 140 and 135 are the later side (51, 56, against b's 11, 16), and
+// a's 134..131 go, taken by b's 130 (same output, 4 cm or less away).
 TEST(LogSamples, LogsAreClusteredInTheOrderGiven) {
   TempDir dir;
   const std::string a = dir.file("a.csv"), b = dir.file("b.csv");
@@ -94,13 +94,13 @@ TEST(LogSamples, LogsAreClusteredInTheOrderGiven) {
   const BuildReport r_ab = build_from_logs(ab, cbr::Behavior::kGetObject, {});
   EXPECT_EQ(r_ab.case_base.counts.raw, 60u);
   EXPECT_EQ(ids(r_ab.case_base), (Ids{1, 6, 11, 16, 31, 36, 41, 46, 51, 56}));
-  EXPECT_EQ(ids(r_ab.case_base, true), (Ids{31, 36}));
+  EXPECT_EQ(ids(r_ab.case_base, true), (Ids{11, 16, 31, 36}));
   ASSERT_EQ(r_ab.case_base.provenance.size(), 2u);
   EXPECT_EQ(r_ab.case_base.provenance[0].rfind(a, 0), 0u);
 
   const BuildReport r_ba = build_from_logs(ba, cbr::Behavior::kGetObject, {});
   EXPECT_EQ(ids(r_ba.case_base), (Ids{1, 6, 11, 16, 21, 26, 31, 36, 51, 56}));
-  EXPECT_EQ(ids(r_ba.case_base, true), (Ids{51, 56}));
+  EXPECT_EQ(ids(r_ba.case_base, true), (Ids{11, 16, 51, 56}));
   EXPECT_EQ(r_ba.case_base.cases[8].conflicts_with, (Ids{11}));
   EXPECT_EQ(r_ba.case_base.cases[9].conflicts_with, (Ids{16}));
   EXPECT_EQ(r_ba.case_base.provenance[0].rfind(b, 0), 0u);
