@@ -1,6 +1,7 @@
 // The scripted trainer: it reacts late like a person, and in move in parallel it keeps to
-// the side of its teammate it is on, crossing over only when that side has no room, drives
-// each stick axis on its own, and waits at a run's start while the teammate settles.
+// the side of its teammate it is on (crossing over, when asked to, only when that side has
+// no room), drives each stick axis on its own, and waits at a run's start while the
+// teammate settles.
 
 #include <gtest/gtest.h>
 
@@ -18,8 +19,10 @@ DemonstratorParams quiet() {
 
 // A move-in-parallel trainer that reacts at once, its run started at start_s; it leaves the
 // stick alone for settle_s at the run's start.
-Demonstrator parallel_trainer(double settle_s = 0.0, std::uint64_t seed = 1, double start_s = 0.0) {
+Demonstrator parallel_trainer(double settle_s = 0.0, std::uint64_t seed = 1, double start_s = 0.0,
+                              bool crosses_over = false) {
   DemonstratorParams p = quiet();
+  p.parallel_crosses_over = crosses_over;
   p.reaction_delay_s = 0.0;
   p.parallel_settle_s = settle_s;
   p.seed = seed;
@@ -74,12 +77,21 @@ TEST(Demonstrator, MoveInParallelKeepsToTheSideItIsOn) {
 }
 
 TEST(Demonstrator, MoveInParallelCrossesOverWhenItsSideHasNoRoom) {
-  Demonstrator d = parallel_trainer();
+  Demonstrator d = parallel_trainer(0.0, 1, 0.0, /*crosses_over=*/true);
   // The teammate walks 0.1 m from the left wall's corridor limit; the trainer, left of it,
   // has no room there and goes round to its right (strafe < 0).
   const double limit = FieldModel::standard().half_width() - 0.15;  // 0.05 m of room left
   const DemoCommand c = d.command(parallel_scene(0.0, {0.0, limit, 0}, {-0.5, limit - 0.15, 0}));
   EXPECT_LT(c.strafe, 0.0);
+}
+
+TEST(Demonstrator, MoveInParallelKeepsToItsSideByTheWallByDefault) {
+  Demonstrator d = parallel_trainer();
+  // The same scene with the default trainer: it never strafes at its teammate; it pushes
+  // out towards the trained distance, the wall holding it.
+  const double limit = FieldModel::standard().half_width() - 0.15;
+  const DemoCommand c = d.command(parallel_scene(0.0, {0.0, limit, 0}, {-0.5, limit - 0.15, 0}));
+  EXPECT_DOUBLE_EQ(c.strafe, 1.0);
 }
 
 TEST(Demonstrator, MoveInParallelPushesOutWhenTheWallLeavesTooLittleRoom) {
@@ -122,6 +134,34 @@ TEST(Demonstrator, MoveInParallelLeavesTheStickAloneWhileTheTeammateSettles) {
   }
   far_behind.stamp_s = 11.0;
   EXPECT_GT(d.command(far_behind).forward, 0.5);
+}
+
+// Go sideline (Fig. 2c), each stick axis on its own: well inside the corridor line it walks
+// full ahead and full sideways towards the nearer side line, facing up the field; on the
+// line it only walks ahead. Everything follows from the behaviour's inputs (Table I: the
+// heading off the reference angle and R_Y).
+TEST(Demonstrator, GoSidelineStrafesFullyToTheNearerCorridorWhileWalkingAhead) {
+  DemonstratorParams p = quiet();
+  p.reaction_delay_s = 0.0;
+  Demonstrator d(Behavior::kGoSideline, FieldModel::standard(), p);
+  d.start_run(0.0);
+  TruthSnapshot s;
+  s.trainee = {-0.5, 0.2, 0.0};  // left of centre: the left side line (+y)
+  DemoCommand c = d.command(s);
+  EXPECT_DOUBLE_EQ(c.forward, 1.0);
+  EXPECT_DOUBLE_EQ(c.strafe, 1.0);
+  EXPECT_DOUBLE_EQ(c.turn, 0.0);
+  s.stamp_s = 0.1;
+  s.trainee = {-0.3, -0.1, 0.0};  // right of centre: the right side line
+  EXPECT_DOUBLE_EQ(d.command(s).strafe, -1.0);
+  s.stamp_s = 0.2;
+  s.trainee = {-0.1, p.sideline_y_m, 0.0};  // on the corridor line
+  c = d.command(s);
+  EXPECT_DOUBLE_EQ(c.forward, 1.0);
+  EXPECT_NEAR(c.strafe, 0.0, 1e-9);
+  s.stamp_s = 0.3;
+  s.trainee = {-0.1, 0.3, 0.6};  // turned left: it turns back to face up the field
+  EXPECT_LT(d.command(s).turn, -0.5);
 }
 
 }  // namespace

@@ -16,7 +16,8 @@ namespace {
 
 DemonstratorParams quiet() {
   DemonstratorParams p;
-  p.axis_noise = 0;  // no tremble, so each command can be checked exactly
+  p.axis_noise = 0;      // no tremble, so each command can be checked exactly
+  p.avoid_settle_s = 0;  // and no wait at a run's start
   return p;
 }
 
@@ -103,6 +104,22 @@ TEST(DemonstratorAvoid, ReactsToWhatItSawAReactionTimeAgo) {
   EXPECT_DOUBLE_EQ(d.command(at(0.1, {0, 0, 0}, {0.5, 0.0})).strafe, 0.0);
   EXPECT_DOUBLE_EQ(d.command(at(0.25, {0, 0, 0}, {0.5, 0.0})).strafe, 0.0);
   EXPECT_NE(d.command(at(0.35, {0, 0, 0}, {0.5, 0.0})).strafe, 0.0);
+}
+
+// The trainer leaves the stick alone for avoid_settle_s after a run starts (the trainee is
+// still finding itself), then reacts to the obstacle in the way as before.
+TEST(DemonstratorAvoid, LeavesTheStickAloneWhileTheTraineeSettles) {
+  DemonstratorParams p = quiet();
+  p.avoid_settle_s = 1.0;
+  Demonstrator d(Behavior::kAvoidObject, FieldModel{}, p);
+  d.start_run(5.0);
+  for (double t = 5.0; t < 5.95; t += 0.1) {
+    const DemoCommand c = d.command(at(t, {0, 0, 0}, {0.5, 0.05}));
+    EXPECT_DOUBLE_EQ(c.forward, 0.0) << t;
+    EXPECT_DOUBLE_EQ(c.strafe, 0.0) << t;
+    EXPECT_DOUBLE_EQ(c.turn, 0.0) << t;
+  }
+  EXPECT_DOUBLE_EQ(d.command(at(6.05, {0, 0, 0}, {0.5, 0.05})).strafe, -1.0);
 }
 
 // Drives an ideal ERS-7 (0.25 m/s forward, 0.15 m/s sideways at full command) with the

@@ -73,6 +73,10 @@ DemoCommand Demonstrator::command(const TruthSnapshot& now) {
   if (behavior_ == Behavior::kGetObject && now.stamp_s - run_started_s_ < params_.get_settle_s) {
     return {};
   }
+  if (behavior_ == Behavior::kAvoidObject &&
+      now.stamp_s - run_started_s_ < params_.avoid_settle_s) {
+    return {};
+  }
   DemoCommand c = policy(seen_.front());
   if (behavior_ == Behavior::kGetObject) {
     c = joystick_reading(c, now.stamp_s);
@@ -203,15 +207,25 @@ DemoCommand Demonstrator::policy(const TruthSnapshot& seen) {
       // (Fig. 2c).
       const double side = me.y >= 0 ? 1.0 : -1.0;
       const Vec2 target{me.x + forward_dir * 0.4, side * params_.sideline_y_m};
-      c = steer_to(me, target, theta_ref, 1.0);
+      if (params_.sideline_per_axis) {
+        // Each stick axis on its own, as for move in parallel: ahead from where the point
+        // 0.4 m up the field lies, sideways from the distance still to go to the corridor
+        // (full from sideline_side_band_m), facing up the field.
+        const Vec2 local = me.to_local(target);
+        c.turn = turn_for(wrap_angle(theta_ref - me.theta));
+        c.forward = clamp1(local.x / 0.2);
+        c.strafe = clamp1(local.y / params_.sideline_side_band_m);
+      } else {
+        c = steer_to(me, target, theta_ref, 1.0);
+      }
       if (forward_dir * me.x > field_.half_length() - 0.3) run_finished_ = true;
       break;
     }
     case Behavior::kMoveInParallel: {
       // Keep level with the teammate at the trained distance, facing up the field (Fig. 2d).
       // A person keeps to the side of the teammate they are on (the run's first choice
-      // only while level with it), and crosses over only when that side has too little
-      // room left before the wall; short of room, they stay as far out as it allows.
+      // only while level with it); short of room before the wall, they stay as far out as it
+      // allows (crossing over, parallel_crosses_over, only when that side has too little).
       const Pose2* mate = nearest(seen.teammates, me.position());
       if (!mate) break;
       const double dy = me.y - mate->y;
@@ -225,7 +239,9 @@ DemoCommand Demonstrator::policy(const TruthSnapshot& seen) {
                         mate->y);
       };
       double side = parallel_side_;
-      if (room(side) < 0.5 * params_.parallel_distance_m) side = -side;
+      if (params_.parallel_crosses_over && room(side) < 0.5 * params_.parallel_distance_m) {
+        side = -side;
+      }
       // Short of room, the trainer still pushes out towards the trained distance (the wall
       // holds the robot): a stick left centred there would teach the case-base, which sees
       // no wall, to be content closer than the trained distance in the open field too.

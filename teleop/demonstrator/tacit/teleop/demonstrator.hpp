@@ -46,7 +46,23 @@ struct DemonstratorParams {
   double parallel_lead_m = 0.15;       // move in parallel: full ahead until this far ahead of level
   double parallel_side_band_m = 0.15;  // move in parallel: full strafe from this side error
   double parallel_settle_s = 1.0;      // move in parallel: stick left alone this long after a start
-  double sideline_y_m = 0.55;          // go sideline: the corridor's distance from the centre line
+  // Move in parallel: cross over to the teammate's other side when this side has less than
+  // half the trained distance of room before the wall. Off: the case-base sees no wall, so a
+  // crossing (strafing at the teammate from 0.2-0.3 m) is the same input as being too close
+  // in the open field, where the trainer steps out; the learnt behaviour then stepped test
+  // 1's R1 towards R2 (crossing cases kept by the review, e.g. R2 0.19 m behind, 0.16 m
+  // right: strafe -1).
+  bool parallel_crosses_over = false;
+  double sideline_y_m = 0.55;  // go sideline: the corridor's distance from the centre line
+  // Go sideline: each stick axis on its own (full sideways from sideline_side_band_m off the
+  // corridor) rather than along the unit vector to a point 0.4 m ahead on the corridor line.
+  bool sideline_per_axis = true;
+  double sideline_side_band_m = 0.15;
+  // Avoid object: hands off the stick this long after a start, as for move in parallel and
+  // get object: the trainee's pose belief is wrong for about half a second after a new start,
+  // so the obstacle it sees then is placed (and remembered, 4 s) in the wrong place, and a
+  // command paired with that was what the trainer did for an obstacle elsewhere.
+  double avoid_settle_s = 1.0;
   // Get object is driven as a person drives a joystick: the hand's tremble is a slowly
   // wandering offset of the stick (not a fresh jitter every tick), an axis pushed "full" is
   // held against the stick's stop (where the tremble cannot add to it), and the reading
