@@ -4,7 +4,10 @@
 #  iii) get object (ball) without the ball when closest to it (or searching for it, unseen)
 #  iv)  go sideline when holding the ball
 #  v)   get object (enemy goal) holding the ball within 1 m of the goal, weighted 10:1 over
-#       go sideline so the robot turns in to the goal instead of into the corner
+#       go sideline so the robot turns in to the goal instead of into the corner; the goal is
+#       bound as enemy_goal_open_side, the goal line's point in the middle of the wider gap the
+#       keeper (the opponent within 0.5 m of the goal centre) leaves beside it: aimed at the
+#       centre, the holder walks the ball into a keeper standing in the mouth and stalls there
 # plus the analytical avoid collision (stop; holding the ball, pass to the nearest teammate;
 # holding it against a wall, walk back off it turning as proposed: a ball pressed into a corner
 # or beside a post otherwise stays there, the robot unable to turn).
@@ -19,6 +22,9 @@
 # Holding the ball within 0.6 m of the enemy goal, the robot does not step aside for the
 # defender (avoid object) but pushes on to the goal: stepping aside there, avoid object, avoid
 # collision and go sideline took turns in front of a keeper standing in the goal mouth.
+# Holding the ball against a wall (wall_pass), the robot passes to its teammate if it can
+# before backing off: a holder pinned at the post beside a keeper otherwise backs off and
+# walks back into the post.
 # (avoid_collision's ball_reach_m, 0 here, makes a ball holder look further ahead: against a
 # defender that goes for the ball 0.35 m helps, against this one it costs goals; see README.)
 controller: arbiter
@@ -27,7 +33,7 @@ behaviors:
   parallel: {name: move_in_parallel, casebase: casebases/move_in_parallel.csv, bind: {object: nearest_teammate}}
   get_ball: {name: get_object, casebase: casebases/get_object.csv, bind: {object: ball}}
   sideline: {name: go_sideline, casebase: casebases/go_sideline.csv}
-  get_goal: {name: get_object, casebase: casebases/get_object.csv, bind: {object: enemy_goal}}
+  get_goal: {name: get_object, casebase: casebases/get_object.csv, bind: {object: enemy_goal_open_side}}
 layers:
   - override: {behavior: avoid, when: "obstacle_ahead(0.5) and not (closest_to_ball and enemy_has_ball(0.3)) and not (has_ball and goal_within(0.6))"}
   - parallel:
@@ -35,4 +41,4 @@ layers:
       - {behavior: get_ball, when: "not has_ball and (closest_to_ball or not ball_known)"}
       - {behavior: sideline, when: "has_ball"}
       - {behavior: get_goal, when: "has_ball and goal_within(1.0)", weight: 10}
-avoid_collision: {enabled: true, ball_cone_rad: 1.3, wall_clearance_m: 0.05, wall_back: 0.3, wall_pass: false, contest_ball_m: 0.3}
+avoid_collision: {enabled: true, ball_cone_rad: 1.3, wall_clearance_m: 0.05, wall_back: 0.3, wall_pass: true, contest_ball_m: 0.3}

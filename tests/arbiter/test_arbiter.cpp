@@ -610,6 +610,46 @@ TEST_F(ArbiterTest, HoldingTheBallAgainstAWallTheHolderPassesOrBacksOff) {
   expect_command(backing->decide(world(corner, true, Pose2{-0.5, -0.5, 0})), -1, 0, 0);
 }
 
+TEST(Bindings, EnemyGoalOpenSideIsTheMiddleOfTheWiderGapTheKeeperLeaves) {
+  // Blue attacks the goal at (1, 0); its mouth is |y| < 0.25.
+  ASSERT_EQ(parse_binding("enemy_goal_open_side"), ObjectBinding::kEnemyGoalOpenSide);
+  EXPECT_EQ(binding_name(ObjectBinding::kEnemyGoalOpenSide), "enemy_goal_open_side");
+  const Pose2 me{0.4, 0.1, 0};
+  const auto open_side = [&](std::optional<Vec2> opponent) {
+    WorldBuilder w(me);
+    if (opponent) w.opponent(*opponent);
+    const auto where = resolve(ObjectBinding::kEnemyGoalOpenSide, w.build());
+    EXPECT_TRUE(where.has_value());
+    return where.value_or(Vec2{-9, -9});
+  };
+  const auto expect_at = [](Vec2 got, Vec2 want) {
+    EXPECT_NEAR(got.x, want.x, 1e-6);
+    EXPECT_NEAR(got.y, want.y, 1e-6);
+  };
+  // No keeper, or the only opponent far from the goal: the goal centre, as enemy_goal.
+  expect_at(open_side(std::nullopt), {1.0, 0.0});
+  expect_at(open_side(Vec2{0.3, -0.5}), {1.0, 0.0});
+  // A keeper at y = 0.08: the wider gap is on the -y side, from -0.25 to 0.08.
+  expect_at(open_side(Vec2{0.95, 0.08}), {1.0, -0.085});
+  // At y = -0.1 the wider gap is on the +y side.
+  expect_at(open_side(Vec2{0.9, -0.1}), {1.0, 0.075});
+  // A keeper beside the post (off the mouth) counts as at its post: the mouth's middle.
+  expect_at(open_side(Vec2{0.9, 0.4}), {1.0, 0.0});
+  // 0.5 m from the goal centre is the reach; a robot just beyond it keeps nothing.
+  expect_at(open_side(Vec2{0.5, 0.1}), {1.0, 0.0});
+  expect_at(open_side(Vec2{0.55, 0.1}), {1.0, -0.075});
+  // The same for the yellow team, whose enemy goal is at (-1, 0).
+  world_model::WorldModel yellow("r3", Team::kYellow, FieldModel::standard(), {});
+  const Pose2 at{-0.5, 0, kPi};
+  const Polar keeper = polar_from(at, {-0.95, -0.05});
+  yellow.update_self(
+      10.0, at, 0.01, false,
+      {world_model::ObjectSighting{false, Team::kBlue, keeper.bearing, keeper.range}});
+  const auto where = resolve(ObjectBinding::kEnemyGoalOpenSide, yellow);
+  ASSERT_TRUE(where.has_value());
+  expect_at(*where, {-1.0, 0.1});
+}
+
 TEST_F(ArbiterTest, LearntBehaviorControllerIsAOneMemberParallelSet) {
   std::string solo_text =
       "controller: learnt_behavior\n"

@@ -1,5 +1,6 @@
 #include "tacit/arbiter/bindings.hpp"
 
+#include <algorithm>
 #include <array>
 #include <limits>
 #include <utility>
@@ -7,14 +8,31 @@
 namespace tacit::arbiter {
 
 namespace {
-constexpr std::array<std::pair<ObjectBinding, std::string_view>, 6> kNames{{
+constexpr std::array<std::pair<ObjectBinding, std::string_view>, 7> kNames{{
     {ObjectBinding::kBall, "ball"},
     {ObjectBinding::kNearestRobot, "nearest_robot"},
     {ObjectBinding::kNearestTeammate, "nearest_teammate"},
     {ObjectBinding::kNearestOpponent, "nearest_opponent"},
     {ObjectBinding::kOwnGoal, "own_goal"},
     {ObjectBinding::kEnemyGoal, "enemy_goal"},
+    {ObjectBinding::kEnemyGoalOpenSide, "enemy_goal_open_side"},
 }};
+
+// The middle of the wider gap between the keeper's centre and a post, on the goal line.
+Vec2 open_side(const world_model::WorldModel& world) {
+  const Vec2 goal = world.field().enemy_goal(world.team());
+  const world_model::Opponent* keeper = nullptr;
+  double best = kKeeperReachM;
+  for (const auto& o : world.opponents()) {
+    const double d = (o.position - goal).norm();
+    if (d < best) best = d, keeper = &o;
+  }
+  if (!keeper) return goal;
+  const double post = 0.5 * world.field().goal_width_m;
+  const double y = std::clamp(keeper->position.y - goal.y, -post, post);
+  const double far_post = y >= 0 ? -post : post;  // exactly central: the -y side
+  return {goal.x, goal.y + 0.5 * (y + far_post)};
+}
 }  // namespace
 
 std::optional<ObjectBinding> parse_binding(std::string_view name) {
@@ -59,6 +77,8 @@ std::optional<Vec2> resolve(ObjectBinding b, const world_model::WorldModel& worl
       return world.field().own_goal(world.team());
     case ObjectBinding::kEnemyGoal:
       return world.field().enemy_goal(world.team());
+    case ObjectBinding::kEnemyGoalOpenSide:
+      return open_side(world);
   }
   return std::nullopt;
 }

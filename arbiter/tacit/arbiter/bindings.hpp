@@ -17,7 +17,14 @@ enum class ObjectBinding {
   kNearestOpponent,
   kOwnGoal,
   kEnemyGoal,
+  // The enemy goal's open side: a point on its goal line in the middle of the wider of the
+  // two gaps the opponent nearest the goal (its keeper, when within kKeeperReachM of the goal
+  // centre) leaves between itself and the posts; the goal centre when no opponent is there.
+  kEnemyGoalOpenSide,
 };
+
+// An opponent nearer than this to the enemy goal's centre keeps that goal (enemy_goal_open_side).
+inline constexpr double kKeeperReachM = 0.5;
 
 std::optional<ObjectBinding> parse_binding(std::string_view name);
 std::string_view binding_name(ObjectBinding b);
