@@ -27,6 +27,11 @@
       <transport_descriptor>
         <transport_id>tacit_shm</transport_id>
         <type>SHM</type>
+        <!-- One camera image (208 x 160 BGR, 100 KB) in one message, not two fragments (the
+             default is UDP's 65500 bytes); the 512 KB segment still holds five. The localhost
+             profile's UDP transport carries only discovery, so it does not cap this (dds.cpp,
+             DiscoveryOnlyUdpDescriptor). -->
+        <maxMessageSize>131072</maxMessageSize>
         <maxInitialPeersRange>32</maxInitialPeersRange>
       </transport_descriptor>
       <transport_descriptor>
@@ -134,6 +139,9 @@
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos></topic>
+      <!-- Writers then send each sample's key hash: without it Fast DDS 2.9 deserialised
+           every sample, image and all, in the listener thread just to find its key. -->
+      <expectsInlineQos>true</expectsInlineQos>
     </data_reader>
 
     <!-- Team poses: best-effort keep-last per robot (keyed); liveliness so a silent

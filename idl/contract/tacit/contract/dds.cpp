@@ -3,6 +3,7 @@
 #include <fastdds/rtps/attributes/PropertyPolicy.h>
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/TransportInterface.h>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <spdlog/spdlog.h>
 
@@ -27,6 +28,23 @@ std::string env_or(const char* name, const std::string& fallback) {
   const char* v = std::getenv(name);
   return (v && *v) ? std::string(v) : fallback;
 }
+
+// The loopback UDP transport of a profile whose user data goes over shared memory only: it
+// carries discovery (small messages) and nothing else, so it need not cap the participant's
+// message size. Fast DDS 2.9 sizes every writer's messages by the smallest max_message_size()
+// of the participant's transports (UDP: 65500 bytes), so each 100 KB camera image crossed
+// shared memory as two fragments: two sends, two listener wake-ups and a reassembly per reader.
+// Reporting the shared-memory limit here keeps an image in one message. The transport it
+// creates is an ordinary UDPv4 one (its own checks still use the 65500-byte field).
+struct DiscoveryOnlyUdpDescriptor : eprosima::fastdds::rtps::UDPv4TransportDescriptor {
+  DiscoveryOnlyUdpDescriptor(const eprosima::fastdds::rtps::UDPv4TransportDescriptor& udp,
+                             std::uint32_t reported_max_message_size)
+      : UDPv4TransportDescriptor(udp), reported_max_message_size_(reported_max_message_size) {}
+  std::uint32_t max_message_size() const override { return reported_max_message_size_; }
+
+ private:
+  std::uint32_t reported_max_message_size_;
+};
 
 // A profile with the property tacit.user_data_transport = shm (tacit_localhost) carries user
 // data over its shared-memory transport only; discovery stays on the profile's UDP locators.
@@ -56,6 +74,11 @@ void apply_user_data_transport(dds::DomainParticipantQos& qos, const std::string
         shm->create_transport());
     if (!transport || !transport->getDefaultUnicastLocators(locators, 0) || locators.empty()) {
       throw DdsError("profile '" + profile + "': no shared-memory locator for user data");
+    }
+    for (auto& other : qos.transport().user_transports) {
+      const auto udp =
+          std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(other);
+      if (udp) other = std::make_shared<DiscoveryOnlyUdpDescriptor>(*udp, shm->max_message_size());
     }
     return;
   }
