@@ -129,6 +129,33 @@ class TeamPoses {
   bool roster_known_ = false;
 };
 
+// Sensing samples waiting for their answer, oldest first. A camera image is 100 KB: samples
+// are swapped in from the reader and recycled once answered, never copied.
+class SensingQueue {
+ public:
+  // Takes what `s` holds; `s` gets a recycled sample's buffers in exchange.
+  void push_swapping(msg::RobotSensing& s) {
+    if (spare_.empty()) spare_.emplace_back();
+    queue_.push_back(std::move(spare_.back()));
+    spare_.pop_back();
+    std::swap(queue_.back(), s);
+  }
+  const msg::RobotSensing& front() const { return queue_.front(); }
+  void pop_front() {
+    spare_.push_back(std::move(queue_.front()));
+    queue_.pop_front();
+  }
+  void clear() {
+    while (!queue_.empty()) pop_front();
+  }
+  bool empty() const { return queue_.empty(); }
+  std::size_t size() const { return queue_.size(); }
+
+ private:
+  std::deque<msg::RobotSensing> queue_;
+  std::vector<msg::RobotSensing> spare_;
+};
+
 msg::ObjectBelief belief(std::optional<Vec2> p) {
   msg::ObjectBelief b;
   b.valid(p.has_value());
@@ -137,6 +164,16 @@ msg::ObjectBelief belief(std::optional<Vec2> p) {
     b.y(p->y);
   }
   return b;
+}
+
+// A decision's motion on the wire (a command, a status, a training sample): the one place it
+// narrows to the messages' floats.
+template <typename Msg>
+void set_motion(Msg& m, const arbiter::Decision& d) {
+  m.forward(static_cast<float>(d.forward));
+  m.strafe(static_cast<float>(d.strafe));
+  m.turn(static_cast<float>(d.turn));
+  m.action(static_cast<std::uint8_t>(d.action));
 }
 
 // What the robot perceived this period and the trainer's command for it, for the training log.
@@ -164,10 +201,7 @@ msg::TrainingSample training_sample(const agent::AgentCore& core, const msg::Rob
   t.own_goal(belief(world.field().own_goal(world.team())));
   t.enemy_goal(belief(world.field().enemy_goal(world.team())));
   t.sideline_ref(world.field().enemy_goal(world.team()).x > 0 ? 0.0 : kPi);
-  t.forward(static_cast<float>(label.forward));
-  t.strafe(static_cast<float>(label.strafe));
-  t.turn(static_cast<float>(label.turn));
-  t.action(static_cast<std::uint8_t>(label.action));
+  set_motion(t, label);
   return t;
 }
 
@@ -230,7 +264,7 @@ int run(const std::string& robot, Team team, const std::string& config_path,
   std::uint32_t episode = UINT32_MAX;
   std::uint64_t episode_first_tick = 0;
   bool finished = false;
-  std::deque<msg::RobotSensing> pending;
+  SensingQueue pending;
   using Clock = std::chrono::steady_clock;
   Clock::time_point waiting_for_mates_since{};  // epoch: not waiting
   // Teammates' previous-tick poses. In lockstep the agent waits for exactly those (every robot
@@ -371,7 +405,7 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       trainer = t;
       trainer_at = Clock::now();
     });
-    sensing->take([&](const msg::RobotSensing& s) {
+    sensing->take_swappable([&](msg::RobotSensing& s) {
       if (s.robot_id() != robot) return;
       if (first_sensing_at == Clock::time_point{}) first_sensing_at = Clock::now();
       // Ticks far behind the last one answered: a new sim bridge (it restarted), not a
@@ -383,7 +417,7 @@ int run(const std::string& robot, Team team, const std::string& config_path,
         episode = UINT32_MAX;
         pending.clear();
       }
-      pending.push_back(s);
+      pending.push_swapping(s);
       if (pending.size() > kMaxPending) pending.pop_front();
     });
     while (!pending.empty()) {
@@ -534,10 +568,7 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       cmd.robot_id(robot);
       cmd.tick(s.tick());
       cmd.stamp(s.stamp());
-      cmd.forward(static_cast<float>(d.forward));
-      cmd.strafe(static_cast<float>(d.strafe));
-      cmd.turn(static_cast<float>(d.turn));
-      cmd.action(static_cast<std::uint8_t>(d.action));
+      set_motion(cmd, d);
       cmd_out.write(cmd);
       if (spdlog::should_log(spdlog::level::trace)) {
         std::string why;
@@ -572,10 +603,7 @@ int run(const std::string& robot, Team team, const std::string& config_path,
         a.case_distance(static_cast<float>(d.activations[i].case_distance));
         status.behaviors().push_back(a);
       }
-      status.forward(cmd.forward());
-      status.strafe(cmd.strafe());
-      status.turn(cmd.turn());
-      status.action(cmd.action());
+      set_motion(status, d);
       status.teammates_known(static_cast<std::uint16_t>(core.world().teammates().size()));
       status.rejected_samples(static_cast<std::uint32_t>(
           sensing->rejected() + team_poses->rejected() + game->rejected() + teleop->rejected()));

@@ -115,20 +115,15 @@ class Reader {
   // without acting on what it said). Samples from other writers are only counted.
   template <typename F, typename R>
   int take(F&& on_sample, R&& on_rejected) {
-    int n = 0;
-    dds::SampleInfo info;
-    while (reader_ && reader_->take_next_sample(&scratch_, &info) == ReturnCode::RETCODE_OK) {
-      if (!info.valid_data) continue;
-      ++n;
-      const bool own = from_its_robot(info);
-      if (!is_valid(scratch_) || !own) {
-        rejected_.fetch_add(1, std::memory_order_relaxed);
-        if (own) on_rejected(static_cast<const Msg&>(scratch_));
-        continue;
-      }
-      on_sample(static_cast<const Msg&>(scratch_));
-    }
-    return n;
+    return take_each([&](Msg& m) { on_sample(static_cast<const Msg&>(m)); },
+                     std::forward<R>(on_rejected));
+  }
+  // The same, but on_sample(Msg&) may take what a valid sample holds, e.g. by swapping it
+  // with a spare sample of its own: a large sample (a camera image) then is not copied, and
+  // the reader's scratch sample keeps the spare's buffers for the next one.
+  template <typename F>
+  int take_swappable(F&& on_sample) {
+    return take_each(std::forward<F>(on_sample), [](const Msg&) {});
   }
   std::uint64_t rejected() const { return rejected_.load(std::memory_order_relaxed); }
   // Writers this reader has discovered and matched.
@@ -143,6 +138,23 @@ class Reader {
 
  private:
   using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+  template <typename F, typename R>
+  int take_each(F&& on_sample, R&& on_rejected) {
+    int n = 0;
+    dds::SampleInfo info;
+    while (reader_ && reader_->take_next_sample(&scratch_, &info) == ReturnCode::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      ++n;
+      const bool own = from_its_robot(info);
+      if (!is_valid(scratch_) || !own) {
+        rejected_.fetch_add(1, std::memory_order_relaxed);
+        if (own) on_rejected(static_cast<const Msg&>(scratch_));
+        continue;
+      }
+      on_sample(scratch_);
+    }
+    return n;
+  }
   bool from_its_robot(const dds::SampleInfo& info) const {
     if constexpr (requires(const Msg& m) { m.robot_id(); }) {
       return !bound_ || bound_->speaks_for(info.publication_handle, scratch_.robot_id());
