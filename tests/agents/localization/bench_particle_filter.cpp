@@ -69,14 +69,9 @@ void BM_pf_accuracy(benchmark::State& state) {
   constexpr int kConvergeSteps = 50;   // 5 s
   constexpr int kMeasureSteps = 1200;  // 120 s
   const FieldModel field = FieldModel::standard();
-  double sum_error = 0, sum_heading = 0, worst = 0;
-  std::vector<double> errors;
-  errors.reserve(kSeeds * kMeasureSteps);
-  long count = 0;
+  sim::AccuracyTally tally;
   for (auto _ : state) {
-    errors.clear();
-    sum_error = sum_heading = worst = 0;
-    count = 0;
+    tally.clear();
     for (int seed = 0; seed < kSeeds; ++seed) {
       sim::SimRobotConfig robot_config;
       robot_config.seed = 1000 + static_cast<std::uint64_t>(seed);
@@ -90,22 +85,14 @@ void BM_pf_accuracy(benchmark::State& state) {
         pf.predict(s.odometry);
         pf.correct(s.observations);
         if (k < kConvergeSteps) continue;
-        const PoseEstimateWithCovariance e = pf.estimate();
-        const double err = sim::position_error(e.pose, robot.pose());
-        errors.push_back(err);
-        sum_error += err;
-        sum_heading += sim::heading_error(e.pose, robot.pose());
-        worst = std::max(worst, err);
-        ++count;
+        tally.add(pf.estimate().pose, robot.pose());
       }
     }
   }
-  std::sort(errors.begin(), errors.end());
-  const double n = static_cast<double>(count);
-  state.counters["pf.error_cm_mean"] = 100.0 * sum_error / n;
-  state.counters["pf.heading_error_deg_mean"] = 180.0 / kPi * sum_heading / n;
-  state.counters["pf.error_cm_p95"] = 100.0 * errors[errors.size() * 95 / 100];
-  state.counters["pf.error_cm_max"] = 100.0 * worst;
+  state.counters["pf.error_cm_mean"] = tally.error_cm_mean();
+  state.counters["pf.heading_error_deg_mean"] = tally.heading_error_deg_mean();
+  state.counters["pf.error_cm_p95"] = tally.error_cm_p95();
+  state.counters["pf.error_cm_max"] = tally.error_cm_max();
 }
 BENCHMARK(BM_pf_accuracy)->Iterations(1)->Unit(benchmark::kMillisecond);
 

@@ -135,4 +135,35 @@ inline double heading_error(const Pose2& a, const Pose2& b) {
   return std::abs(wrap_angle(a.theta - b.theta));
 }
 
+// The steady-state accuracy figures of the filter benchmarks: each measured step's estimate
+// against the truth, in the units the figures use (cm, degrees).
+class AccuracyTally {
+ public:
+  void clear() {
+    errors_m_.clear();
+    sum_error_m_ = sum_heading_rad_ = worst_m_ = 0;
+  }
+  void add(const Pose2& estimate, const Pose2& truth) {
+    const double err = position_error(estimate, truth);
+    errors_m_.push_back(err);
+    sum_error_m_ += err;
+    sum_heading_rad_ += heading_error(estimate, truth);
+    worst_m_ = std::max(worst_m_, err);
+  }
+  std::size_t count() const { return errors_m_.size(); }
+  double error_cm_mean() const { return 100.0 * sum_error_m_ / n(); }
+  double heading_error_deg_mean() const { return 180.0 / kPi * sum_heading_rad_ / n(); }
+  double error_cm_max() const { return 100.0 * worst_m_; }
+  double error_cm_p95() const {
+    std::vector<double> sorted = errors_m_;
+    std::sort(sorted.begin(), sorted.end());
+    return 100.0 * sorted[sorted.size() * 95 / 100];
+  }
+
+ private:
+  double n() const { return static_cast<double>(errors_m_.size()); }
+  std::vector<double> errors_m_;
+  double sum_error_m_ = 0, sum_heading_rad_ = 0, worst_m_ = 0;
+};
+
 }  // namespace tacit::localization::sim

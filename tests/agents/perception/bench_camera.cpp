@@ -76,13 +76,11 @@ void BM_pf_camera_accuracy(benchmark::State& state) {
   constexpr int kConvergeSteps = 50;
   constexpr int kMeasureSteps = 1200;
   const FieldModel field = FieldModel::standard();
-  std::vector<double> errors;
-  double sum_error = 0, sum_heading = 0, sightings = 0;
-  long count = 0;
+  localization::sim::AccuracyTally tally;
+  double sightings = 0;
   for (auto _ : state) {
-    errors.clear();
-    sum_error = sum_heading = sightings = 0;
-    count = 0;
+    tally.clear();
+    sightings = 0;
     for (int seed = 0; seed < kSeeds; ++seed) {
       localization::sim::SimRobotConfig rc;
       rc.seed = 1000 + static_cast<std::uint64_t>(seed);
@@ -98,22 +96,15 @@ void BM_pf_camera_accuracy(benchmark::State& state) {
         pf.predict(s.odometry);
         pf.correct(s.observations);
         if (k < kConvergeSteps) continue;
-        const auto e = pf.estimate();
-        const double err = localization::sim::position_error(e.pose, robot.pose());
-        errors.push_back(err);
-        sum_error += err;
-        sum_heading += localization::sim::heading_error(e.pose, robot.pose());
+        tally.add(pf.estimate().pose, robot.pose());
         sightings += static_cast<double>(s.observations.size());
-        ++count;
       }
     }
   }
-  std::sort(errors.begin(), errors.end());
-  const double n = static_cast<double>(count);
-  state.counters["pf.camera.error_cm_mean"] = 100.0 * sum_error / n;
-  state.counters["pf.camera.heading_error_deg_mean"] = 180.0 / kPi * sum_heading / n;
-  state.counters["pf.camera.error_cm_p95"] = 100.0 * errors[errors.size() * 95 / 100];
-  state.counters["landmarks_per_frame"] = sightings / n;
+  state.counters["pf.camera.error_cm_mean"] = tally.error_cm_mean();
+  state.counters["pf.camera.heading_error_deg_mean"] = tally.heading_error_deg_mean();
+  state.counters["pf.camera.error_cm_p95"] = tally.error_cm_p95();
+  state.counters["landmarks_per_frame"] = sightings / static_cast<double>(tally.count());
 }
 BENCHMARK(BM_pf_camera_accuracy)->Iterations(1)->Unit(benchmark::kMillisecond);
 
