@@ -175,6 +175,15 @@ bool poll_until(std::chrono::milliseconds timeout, F&& step) {
   return false;
 }
 
+// Waits until the observer's status reader has matched every agent's status writer. A
+// lockstep run on detections may end in a few seconds: started before the observer (a client
+// of the same discovery server, in its own namespace) has discovered the agents, it can end
+// before the observer hears one status (seen once under load: a 3.9 s run, nothing heard, so
+// "no teammate known"). The sim's own warm-up waits for the agents, not for the observer.
+bool observer_sees_agents(Observer& obs, std::size_t agents, std::chrono::milliseconds timeout) {
+  return poll_until(timeout, [&] { return obs.statuses->matched() >= static_cast<int>(agents); });
+}
+
 // The most teammates each robot's status reported knowing, until the sim ends (or `timeout`).
 std::map<std::string, int> teammates_known_until_done(Observer& obs, ChildProcess& sim,
                                                       std::chrono::milliseconds timeout) {
@@ -203,6 +212,9 @@ TEST(MultiHost, Test2AcrossHostsThroughTheDiscoveryServerPlaysAsOnOneMachine) {
   Observer obs(run);
   auto server = run.discovery_server();
   auto agents = run.agents();
+  ASSERT_TRUE(observer_sees_agents(obs, agents.size(), 60s))
+      << "the observer never matched every agent's status writer\n"
+      << run.logs();
   const std::string report = run.dir() + "/report.json";
   auto sim = run.sim({"--episodes", "3", "--seed", "5", "--report", report});
   const auto max_teammates = teammates_known_until_done(obs, *sim, 180s);
@@ -238,6 +250,9 @@ TEST(MultiHost, Test2AcrossHostsWithMulticastDiscovery) {
   run.use_multicast_discovery();
   Observer obs(run);
   auto agents = run.agents();
+  ASSERT_TRUE(observer_sees_agents(obs, agents.size(), 60s))
+      << "the observer never matched every agent's status writer\n"
+      << run.logs();
   const std::string report = run.dir() + "/report.json";
   auto sim = run.sim({"--episodes", "2", "--seed", "5", "--report", report});
   const auto max_teammates = teammates_known_until_done(obs, *sim, 180s);
@@ -537,29 +552,50 @@ TEST(Signals, EveryProcessExitsCleanlyWithinTwoSeconds) {
   struct Proc {
     std::string name;
     int sig;
+    std::string up;  // what its log says once it is up
     std::unique_ptr<ChildProcess> p;
   };
   std::vector<Proc> procs;
-  auto add = [&](std::string name, int sig, std::vector<std::string> argv) {
-    procs.push_back(
-        {name, sig, std::make_unique<ChildProcess>(argv, env, dir + "/" + name + ".log")});
+  auto add = [&](std::string name, int sig, std::string up, std::vector<std::string> argv) {
+    procs.push_back({name, sig, std::move(up),
+                     std::make_unique<ChildProcess>(argv, env, dir + "/" + name + ".log")});
   };
-  add("agent_r1", SIGTERM,
+  // The agents' statuses say they are playing (one a tick answered).
+  contract::Participant observer({.name = "test_observer", .domain_id = domain});
+  auto statuses = observer.reader(topics::kAgentStatus);
+  add("agent_r1", SIGTERM, "up: controller",
       {bin + "tacit-agent", "--robot", "r1", "--team", "blue", "--config", agent_cfg});
-  add("agent_r2", SIGINT,
+  add("agent_r2", SIGINT, "up: controller",
       {bin + "tacit-agent", "--robot", "r2", "--team", "blue", "--config", agent_cfg});
-  add("agent_r3", SIGTERM,
+  add("agent_r3", SIGTERM, "up: controller",
       {bin + "tacit-agent", "--robot", "r3", "--team", "yellow", "--config", defender_cfg});
-  add("teleop", SIGINT,
+  add("teleop", SIGINT, "demonstrator training",
       {bin + "tacit-teleop", "--robot", "r1", "--behavior", "get_object", "--source",
        "demonstrator", "--log", dir + "/train.csv", "--duration-s", "600"});
-  add("viewer", SIGTERM, {bin + "tacit-viewer", "--headless", "--record", dir + "/v.mp4"});
-  add("sim", SIGINT, {bin + "tacit-sim", "--scenario", scenario, "--episodes", "1000"});
-  std::this_thread::sleep_for(6s);  // everyone up and playing
+  add("viewer", SIGTERM, "viewer on domain",
+      {bin + "tacit-viewer", "--headless", "--record", dir + "/v.mp4"});
+  add("sim", SIGINT, "scenario ",
+      {bin + "tacit-sim", "--scenario", scenario, "--episodes", "1000"});
+  // Everyone up and playing before the first signal. A fixed 6 s was not always enough under
+  // heavy load (reproduced at nice 19 on a loaded machine: no agent had logged "up" after
+  // 6 s, so agent_r1 got its signal while still starting and took more than 2 s to leave).
+  // The 2 s bound is for a process that is running, so the clock starts once all are.
+  std::set<std::string> playing;
+  const bool all_up = poll_until(60s, [&] {
+    statuses->take([&](const msg::AgentStatus& st) { playing.insert(st.robot_id()); });
+    for (auto& pr : procs) {
+      if (!pr.p->running()) return true;  // died early: reported below
+      if (read_file(dir + "/" + pr.name + ".log").find(pr.up) == std::string::npos) return false;
+    }
+    return playing.size() == 3;
+  });
   for (auto& pr : procs) {
     ASSERT_TRUE(pr.p->running()) << pr.name << " died early\n"
                                  << read_file(dir + "/" + pr.name + ".log");
   }
+  ASSERT_TRUE(all_up) << "not everyone up and playing after 60 s (" << playing.size()
+                      << " agents heard)";
+  std::this_thread::sleep_for(1s);  // a second of play
   double worst_ms = 0;
   for (auto& pr : procs) {
     const auto sent = Clock::now();
