@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <thread>
 
 #include "../integration/domain.hpp"
@@ -115,6 +116,45 @@ TEST_F(ContractTest, SensingWithACameraImageRoundTripsAndIsChecked) {
   bad = s;
   bad.image().width(0);  // no image, but data
   EXPECT_FALSE(is_valid(bad));
+}
+
+// take_swappable hands over the sample itself (the agent swaps camera images out rather than
+// copy them): what is swapped out is the image sent, and the junk swapped in, now the reader's
+// scratch, does not leak into the next sample.
+TEST_F(ContractTest, ImagesSwappedOutOfTheReaderAreTheImagesSent) {
+  auto image = [](std::uint64_t tick) {
+    msg::RobotSensing s;
+    s.robot_id("r1");
+    s.tick(tick);
+    s.image().width(208);
+    s.image().height(160);
+    s.image().encoding(msg::IMAGE_ENCODING_BGR8);
+    s.image().data().resize(208 * 160 * 3);
+    for (std::size_t i = 0; i < s.image().data().size(); ++i) {
+      s.image().data()[i] = static_cast<std::uint8_t>(i * 31 + tick);
+    }
+    return s;
+  };
+  auto writer = a_.writer(topics::kSensing, "r1");
+  auto reader = b_.reader(topics::kSensing, "r1");
+  DataWaiter waiter;
+  waiter.attach(*reader);
+  std::map<std::uint64_t, msg::RobotSensing> got;
+  std::uint64_t tick = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (got.size() < 3 && std::chrono::steady_clock::now() < deadline) {
+    writer.write(image(++tick));
+    waiter.wait(std::chrono::milliseconds(50));
+    reader->take_swappable([&](msg::RobotSensing& m) {
+      msg::RobotSensing mine;
+      mine.robot_id("junk");
+      mine.image().data().assign(7, 1);
+      std::swap(mine, m);
+      got.emplace(mine.tick(), std::move(mine));
+    });
+  }
+  ASSERT_EQ(got.size(), 3u);
+  for (const auto& [t, s] : got) EXPECT_EQ(s, image(t)) << "tick " << t;
 }
 
 TEST_F(ContractTest, PoseCommandTeleopStatusRoundTrip) {
