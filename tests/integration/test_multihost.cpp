@@ -11,6 +11,7 @@
 #include <cmath>
 #include <set>
 
+#include "domain.hpp"
 #include "netlab.hpp"
 #include "process.hpp"
 #include "tacit/contract/dds.hpp"
@@ -30,7 +31,10 @@ namespace topics = tacit::contract::topics;
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
-int unique_domain() { return 20 + static_cast<int>((getpid() + 57) % 200); }
+// A domain no other test or eval on this machine holds meanwhile (domain.hpp's lock files):
+// one from the pid alone met another run's sim under load (Signals: the teleop got a lockstep
+// eval's truth, ticks 138514..., and ended early).
+int unique_domain(int spread = 57) { return claim_domain(spread); }
 double ms_between(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
@@ -175,6 +179,15 @@ bool poll_until(std::chrono::milliseconds timeout, F&& step) {
   return false;
 }
 
+// Waits until the observer's status reader has matched every agent's status writer. A
+// lockstep run on detections may end in a few seconds: started before the observer (a client
+// of the same discovery server, in its own namespace) has discovered the agents, it can end
+// before the observer hears one status (seen once under load: a 3.9 s run, nothing heard, so
+// "no teammate known"). The sim's own warm-up waits for the agents, not for the observer.
+bool observer_sees_agents(Observer& obs, std::size_t agents, std::chrono::milliseconds timeout) {
+  return poll_until(timeout, [&] { return obs.statuses->matched() >= static_cast<int>(agents); });
+}
+
 // The most teammates each robot's status reported knowing, until the sim ends (or `timeout`).
 std::map<std::string, int> teammates_known_until_done(Observer& obs, ChildProcess& sim,
                                                       std::chrono::milliseconds timeout) {
@@ -203,6 +216,9 @@ TEST(MultiHost, Test2AcrossHostsThroughTheDiscoveryServerPlaysAsOnOneMachine) {
   Observer obs(run);
   auto server = run.discovery_server();
   auto agents = run.agents();
+  ASSERT_TRUE(observer_sees_agents(obs, agents.size(), 60s))
+      << "the observer never matched every agent's status writer\n"
+      << run.logs();
   const std::string report = run.dir() + "/report.json";
   auto sim = run.sim({"--episodes", "3", "--seed", "5", "--report", report});
   const auto max_teammates = teammates_known_until_done(obs, *sim, 180s);
@@ -223,7 +239,7 @@ TEST(MultiHost, Test2AcrossHostsThroughTheDiscoveryServerPlaysAsOnOneMachine) {
   ChildProcess local(
       {deploy_dir() + "/tacit", "launch", deploy_dir() + "/scenarios/test2_detections.yaml",
        "--episodes", "3", "--seed", "5", "--report", local_report},
-      {{"TACIT_DOMAIN_ID", std::to_string(run.domain() + 1)}, {"TACIT_BUILD_DIR", build_dir()}},
+      {{"TACIT_DOMAIN_ID", std::to_string(unique_domain(1))}, {"TACIT_BUILD_DIR", build_dir()}},
       run.dir() + "/local_launch.txt");
   ASSERT_EQ(local.wait_for(180s), 0) << read_file(run.dir() + "/local_launch.txt");
   const std::string local_json = read_file(local_report);
@@ -238,6 +254,9 @@ TEST(MultiHost, Test2AcrossHostsWithMulticastDiscovery) {
   run.use_multicast_discovery();
   Observer obs(run);
   auto agents = run.agents();
+  ASSERT_TRUE(observer_sees_agents(obs, agents.size(), 60s))
+      << "the observer never matched every agent's status writer\n"
+      << run.logs();
   const std::string report = run.dir() + "/report.json";
   auto sim = run.sim({"--episodes", "2", "--seed", "5", "--report", report});
   const auto max_teammates = teammates_known_until_done(obs, *sim, 180s);
@@ -524,7 +543,7 @@ TEST(Faults, SimBridgeKilledStopsEveryAgentAndPlayResumesWhenItReturns) {
 // SIGINT and SIGTERM: every Tacit process (sim, agents, recorder, viewer) leaves cleanly, by its
 // own code path, within 2 s.
 TEST(Signals, EveryProcessExitsCleanlyWithinTwoSeconds) {
-  const int domain = unique_domain() + 3;
+  const int domain = unique_domain(3);
   const std::string dir =
       (std::filesystem::temp_directory_path() / ("tacit_sig_" + std::to_string(getpid()))).string();
   std::filesystem::create_directories(dir);
@@ -537,29 +556,50 @@ TEST(Signals, EveryProcessExitsCleanlyWithinTwoSeconds) {
   struct Proc {
     std::string name;
     int sig;
+    std::string up;  // what its log says once it is up
     std::unique_ptr<ChildProcess> p;
   };
   std::vector<Proc> procs;
-  auto add = [&](std::string name, int sig, std::vector<std::string> argv) {
-    procs.push_back(
-        {name, sig, std::make_unique<ChildProcess>(argv, env, dir + "/" + name + ".log")});
+  auto add = [&](std::string name, int sig, std::string up, std::vector<std::string> argv) {
+    procs.push_back({name, sig, std::move(up),
+                     std::make_unique<ChildProcess>(argv, env, dir + "/" + name + ".log")});
   };
-  add("agent_r1", SIGTERM,
+  // The agents' statuses say they are playing (one a tick answered).
+  contract::Participant observer({.name = "test_observer", .domain_id = domain});
+  auto statuses = observer.reader(topics::kAgentStatus);
+  add("agent_r1", SIGTERM, "up: controller",
       {bin + "tacit-agent", "--robot", "r1", "--team", "blue", "--config", agent_cfg});
-  add("agent_r2", SIGINT,
+  add("agent_r2", SIGINT, "up: controller",
       {bin + "tacit-agent", "--robot", "r2", "--team", "blue", "--config", agent_cfg});
-  add("agent_r3", SIGTERM,
+  add("agent_r3", SIGTERM, "up: controller",
       {bin + "tacit-agent", "--robot", "r3", "--team", "yellow", "--config", defender_cfg});
-  add("teleop", SIGINT,
+  add("teleop", SIGINT, "demonstrator training",
       {bin + "tacit-teleop", "--robot", "r1", "--behavior", "get_object", "--source",
        "demonstrator", "--log", dir + "/train.csv", "--duration-s", "600"});
-  add("viewer", SIGTERM, {bin + "tacit-viewer", "--headless", "--record", dir + "/v.mp4"});
-  add("sim", SIGINT, {bin + "tacit-sim", "--scenario", scenario, "--episodes", "1000"});
-  std::this_thread::sleep_for(6s);  // everyone up and playing
+  add("viewer", SIGTERM, "viewer on domain",
+      {bin + "tacit-viewer", "--headless", "--record", dir + "/v.mp4"});
+  add("sim", SIGINT, "scenario ",
+      {bin + "tacit-sim", "--scenario", scenario, "--episodes", "1000"});
+  // Everyone up and playing before the first signal. A fixed 6 s was not always enough under
+  // heavy load (reproduced at nice 19 on a loaded machine: no agent had logged "up" after
+  // 6 s, so agent_r1 got its signal while still starting and took more than 2 s to leave).
+  // The 2 s bound is for a process that is running, so the clock starts once all are.
+  std::set<std::string> playing;
+  const bool all_up = poll_until(60s, [&] {
+    statuses->take([&](const msg::AgentStatus& st) { playing.insert(st.robot_id()); });
+    for (auto& pr : procs) {
+      if (!pr.p->running()) return true;  // died early: reported below
+      if (read_file(dir + "/" + pr.name + ".log").find(pr.up) == std::string::npos) return false;
+    }
+    return playing.size() == 3;
+  });
   for (auto& pr : procs) {
     ASSERT_TRUE(pr.p->running()) << pr.name << " died early\n"
                                  << read_file(dir + "/" + pr.name + ".log");
   }
+  ASSERT_TRUE(all_up) << "not everyone up and playing after 60 s (" << playing.size()
+                      << " agents heard)";
+  std::this_thread::sleep_for(1s);  // a second of play
   double worst_ms = 0;
   for (auto& pr : procs) {
     const auto sent = Clock::now();
