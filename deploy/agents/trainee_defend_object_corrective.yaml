@@ -13,4 +13,4 @@ behavior:
 corrective_training: {takeover: 0.3}
 expect_trainer: true
 # As agents/trainee_defend_object.yaml and learnt_defend_object.yaml.
-localization: {odom_slip_fraction: 0.5, odom_slip_min_scale: -1.0, odom_slip_contact_m: 0.4}
+localization: {odom_slip_fraction: 0.8, odom_slip_min_scale: -1.0, odom_slip_contact_m: 0.4}

@@ -48,7 +48,7 @@ teleop::TruthSnapshot belief_snapshot(const agent::AgentCore& core, Team team, d
 }
 
 const char* kSlip =
-    "localization: {odom_slip_fraction: 0.5, odom_slip_min_scale: -1.0, odom_slip_contact_m: "
+    "localization: {odom_slip_fraction: 0.8, odom_slip_min_scale: -1.0, odom_slip_contact_m: "
     "0.4}\n";
 
 agent::AgentConfig learnt_config(const std::string& casebase) {

@@ -254,7 +254,21 @@ DemoCommand Demonstrator::policy(const TruthSnapshot& seen) {
       const Vec2 a = attacker->position();
       Vec2 guard = own_goal + kGuard * (a - own_goal);
       guard.x = std::clamp(guard.x, -field_.half_length() + 0.15, field_.half_length() - 0.15);
+      // The stick is pushed fully towards the guard point from kFullStick_m off it (steer_to
+      // eases off from 0.2 m): a person holds the spot, and pushed back by the attacker they
+      // push back at once, where a stick eased off over 0.2 m lost every shoving match and the
+      // defender was pushed into its goal mouth. In-process (dagger_probe, 300 s + 4 rounds,
+      // training seeds 1-3, eval_defend_object 50 ep seeds 1-2): 0.2 m 231 of 300, 0.1 246,
+      // 0.07 262, 0.05 267, 0.03 256.
+      constexpr double kFullStick_m = 0.05;
       c = steer_to(me, guard, (a - me.position()).angle(), 1.0);
+      const Vec2 local = me.to_local(guard);
+      const double dist = local.norm();
+      if (dist > 0.04) {
+        const double scale = std::min(1.0, dist / kFullStick_m);
+        c.forward = clamp1(scale * local.x / dist);
+        c.strafe = clamp1(scale * local.y / dist);
+      }
       break;
     }
   }
