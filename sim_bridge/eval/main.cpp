@@ -295,6 +295,12 @@ int run(const std::string& scenario_path, int episodes, std::uint64_t seed,
   std::fflush(stdout);
   const bool complete = static_cast<int>(rows.size()) == episodes &&
                         (rows.empty() || rows.back().outcome != "aborted");
+  if (!complete) {
+    // A partial report reads like a whole one but for its episode count: say why it stopped.
+    const char* why = contract::shutdown_requested() ? "stopped by a signal" : "an episode hung";
+    fmt::print(stderr, "tacit-eval: incomplete, {} of {} episodes ({}); the report covers those\n",
+               rows.size(), episodes, why);
+  }
   return complete ? 0 : 1;
 }
 
