@@ -250,13 +250,11 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
   waiter.attach(*truth);
   waiter.attach(*game);
   waiter.attach(*samples);
-  // On the belief, the trainer also hears the robot's sensing: see `waiting` below.
+  // The trainer also hears the robot's sensing, on the truth as on the belief: see `waiting`
+  // below.
   const bool on_belief = o.sees != "truth";
-  std::optional<decltype(participant.reader(topics::kSensing, o.robot))> sensing;
-  if (on_belief) {
-    sensing.emplace(participant.reader(topics::kSensing, o.robot));
-    waiter.attach(**sensing);
-  }
+  auto sensing = participant.reader(topics::kSensing, o.robot);
+  waiter.attach(*sensing);
 
   teleop::DemonstratorParams params;
   params.seed = o.seed;
@@ -287,14 +285,16 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
   };
   Clock::time_point shutdown_at{};
   std::uint32_t request = 0;
-  // A truth waiting (trainer on the belief) for the robot's belief of the tick before, and for
-  // the sim's sensing of its tick: the sim publishes the truth after each step, also the last
-  // one of an episode that ends (a goal, a timeout), and then goes on to the next episode
+  // A truth waiting for the sim's sensing of its tick (and, for a trainer on the belief, for
+  // the robot's belief of the tick before): the sim publishes the truth after each step, also the
+  // last one of an episode that ends (a goal, a timeout), and then goes on to the next episode
   // without waiting for us; whether we had answered that last truth before the next
   // episode's replaced it was a race, and answering it draws the demonstrator's noise. The
   // sim asks the robot (sensing) for every tick it will run, and for no other, so a truth is
   // answered only once its tick's sensing has come; the last truth of an ended episode never
-  // is. In lockstep the sim runs no further tick until we answer, so no truth is lost.
+  // is. In lockstep the sim runs no further tick until we answer, so no truth is lost. (A
+  // trainer on the truth once answered without waiting: which of its runs' first truths it
+  // answered, and so its noise, changed run to run, and move in parallel's case-base with it.)
   std::optional<msg::SimTruth> waiting;
   std::optional<std::pair<std::uint32_t, std::uint64_t>> sensed;  // newest sensing heard
   Clock::time_point waiting_since{};
@@ -387,20 +387,19 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
       waiting = t;
       waiting_since = Clock::now();
     });
-    if (sensing) {
-      (*sensing)->take([&](const msg::RobotSensing& s) {
-        const std::pair<std::uint32_t, std::uint64_t> at{s.episode(), s.tick()};
-        if (!sensed || at.first != sensed->first || at.second > sensed->second) sensed = at;
-      });
-    }
+    sensing->take([&](const msg::RobotSensing& s) {
+      const std::pair<std::uint32_t, std::uint64_t> at{s.episode(), s.tick()};
+      if (!sensed || at.first != sensed->first || at.second > sensed->second) sensed = at;
+    });
     if (waiting && !shutdown_sent) {
       const bool asked =
           sensed && sensed->first == waiting->episode() && sensed->second >= waiting->tick();
       const bool ready =
-          !on_belief || (asked && beliefs.ready(waiting->episode(), waiting->tick(), seq > 0));
+          asked && (!on_belief || beliefs.ready(waiting->episode(), waiting->tick(), seq > 0));
       if (!ready && Clock::now() - waiting_since > kMaxWaitForBelief) {
-        spdlog::warn("demonstrator: no belief of tick {} after {} s: acting without it",
-                     waiting->tick() - 1, kMaxWaitForBelief.count());
+        spdlog::warn("demonstrator: no {} of tick {} after {} s: acting without it",
+                     asked ? "belief" : "sensing", asked ? waiting->tick() - 1 : waiting->tick(),
+                     kMaxWaitForBelief.count());
       }
       if (ready || Clock::now() - waiting_since > kMaxWaitForBelief) {
         const msg::SimTruth t = *waiting;
