@@ -161,9 +161,13 @@ class SimBridge {
         const int i = scenario_.robot_index(st.robot_id());
         if (i >= 0) known[static_cast<std::size_t>(i)] = st.teammates_known();
       });
-      if (ticks >= 3 && known == expected) break;
+      const bool trainer_hears = truth_out_.matched() >= scenario_.truth_readers;
+      if (ticks >= 3 && known == expected && trainer_hears) break;
       if (Clock::now() - started > std::chrono::seconds(10) || tick_ + 1 >= kFirstEpisodeTick) {
-        spdlog::warn("warm-up: not every agent sees its whole team after 10 s ({} ticks); going on",
+        spdlog::warn("warm-up: {} after 10 s ({} ticks); going on",
+                     known != expected
+                         ? "not every agent sees its whole team"
+                         : "fewer readers of the truth than the scenario's truth_readers",
                      tick_);
         break;
       }

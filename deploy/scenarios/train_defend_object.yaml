@@ -3,6 +3,7 @@
 # trainer asks (sim/control reset), and the trainer stops the sim when it is done.
 name: train_defend_object
 clock: lockstep
+truth_readers: 1  # the trainer (tacit-teleop): the first episode waits for it
 sensing: detections
 episodes: 100000
 episode_timeout_s: 25

@@ -3,6 +3,7 @@
 # learnt so far and tacit-teleop's trainer corrects it (agents/trainee_defend_object_corrective.yaml).
 name: train_defend_object_corrective
 clock: lockstep
+truth_readers: 1  # the trainer (tacit-teleop): the first episode waits for it
 sensing: detections
 episodes: 100000
 episode_timeout_s: 25

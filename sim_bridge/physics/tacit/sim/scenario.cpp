@@ -162,7 +162,7 @@ Scenario Scenario::load(const std::string& path) {
 Scenario Scenario::from_config(const ConfigNode& root) {
   root.expect_only({"name", "clock", "sensing", "control_period_s", "physics_substeps", "episodes",
                     "episode_timeout_s", "seed", "attacking_team", "command_timeout_s", "ball",
-                    "robots", "objective", "evaluate", "camera", "secure"});
+                    "robots", "objective", "evaluate", "camera", "secure", "truth_readers"});
   const FieldModel field = FieldModel::standard();
   Scenario s;
   s.file = root.file();
@@ -196,6 +196,7 @@ Scenario Scenario::from_config(const ConfigNode& root) {
   s.control_period_s = root.number_or("control_period_s", s.control_period_s, 0.001, 10.0);
   s.physics_substeps = read_int(root, "physics_substeps", s.physics_substeps, 1, 1000);
   s.episodes = read_int(root, "episodes", s.episodes, 1, 10000000);
+  s.truth_readers = read_int(root, "truth_readers", s.truth_readers, 0, 64);
   s.episode_timeout_s = root.number("episode_timeout_s", 0.001, 1.0e6);
   const auto seed = root.get<long long>("seed");
   if (seed < 0) root.fail("seed", "must be a non-negative integer");

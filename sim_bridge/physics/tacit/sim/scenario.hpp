@@ -98,6 +98,11 @@ struct Scenario {
   double ball_pass_speed_mps = 1.0;
   double command_timeout_s = 0.3;     // a robot stops when its commands are older (real time)
   Team attacking_team = Team::kBlue;  // whose goal ends an episode as a success
+  // Lockstep: the warm-up lasts until this many readers of sim/truth have matched (a scripted
+  // trainer, deploy/tacit train): a truth is sent once, and a trainer that joins after the
+  // first episode's first truth never answers it (its robot waits 10 s for the command and
+  // goes on, and the run is not the one it is when the trainer was there in time).
+  int truth_readers = 0;
   Objective objective = Objective::kScore;
   bool secure = false;             // DDS Security for every process the launcher starts
   double reach_ball_m = 0.22;      // kReachBall: robot centre to ball centre
