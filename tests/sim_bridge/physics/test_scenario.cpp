@@ -114,6 +114,21 @@ TEST(Scenario, OptionalKeysHaveDefaults) {
   EXPECT_DOUBLE_EQ(s.robots[1].noise.detection_probability, RobotNoise{}.detection_probability);
 }
 
+// The training scenarios' warm-up waits for the trainer's reader of the truth (tacit train):
+// without it, a trainer that joined late never answered the first truth, and the run changed.
+TEST(Scenario, TruthReadersDefaultsToNoneAndTrainingScenariosWaitForTheTrainer) {
+  EXPECT_EQ(parse(kGood).truth_readers, 0);
+  EXPECT_EQ(parse(replace(kGood, "episodes: 3\n", "episodes: 3\ntruth_readers: 2\n")).truth_readers,
+            2);
+  expect_error(replace(kGood, "episodes: 3\n", "episodes: 3\ntruth_readers: -1\n"),
+               "truth_readers");
+  for (const char* b : {"get_object", "avoid_object", "go_sideline", "move_in_parallel",
+                        "defend_object", "defend_object_corrective"}) {
+    const std::string file = std::string("scenarios/train_") + b + ".yaml";
+    EXPECT_EQ(Scenario::load(shipped_path(file)).truth_readers, 1) << file;
+  }
+}
+
 TEST(Scenario, ShippedTest2Loads) {
   const Scenario s = Scenario::load(shipped_path("scenarios/test2.yaml"));
   EXPECT_EQ(s.name, "test2");
