@@ -10,6 +10,8 @@
 #   control_period_s   one tick: sensing out, command in (default 0.1, range [0.001, 10])
 #   physics_substeps   Box2D steps per tick (default 10, [1, 1000])
 #   episodes           how many episodes to run (default 1, >= 1)
+#   truth_readers      lockstep: the warm-up lasts (at most 10 s) until this many readers of
+#                      sim/truth have matched (default 0; 1 in train_*.yaml: the trainer)
 #   episode_timeout_s  required, sim time after which an episode ends as a timeout
 #   seed               required, integer >= 0: base seed of the random episode starts
 #   attacking_team     blue (default) | yellow: whose goal ends an episode as a success
