@@ -268,9 +268,14 @@ TEST(MultiHost, Test2AcrossHostsWithMulticastDiscovery) {
 }
 
 // Test 2 (detections) in real time with every robot's link lossy (20 % loss, 30 ms +- 10 ms, each
-// way; a robot-to-robot sample crosses two such links). A handful of episodes cannot show a rate
-// >= 0.80; the test fails when they show it is below (Wilson 95 % upper bound < 0.80), and
-// deploy/multihost_eval.sh measures the rate over many episodes.
+// way; a robot-to-robot sample crosses two such links). A handful of episodes cannot show a rate;
+// the test fails when they show it is clearly below the clean game's (Wilson 95 % upper bound under
+// the clean rate's lower bound), and deploy/multihost_eval.sh measures the rate over many episodes.
+// The clean game, lockstep on one machine against the session-9 defender: test2_detections 200
+// episodes, 0.750 [0.686, 0.805] seed 1, 0.740 [0.675, 0.796] seed 2 (it was 0.80 against the
+// weaker one, the bound this test used then). Seed 11's first four episodes score 1 of 4 clean.
+constexpr double kCleanRateLowerBound = 0.675;
+// An episode that times out (60 s) takes about 80 s of wall time through the link emulator.
 TEST(LossyLinks, Test2KeepsPlayingUnderLossDelayAndJitter) {
   SKIP_WITHOUT_NETNS();
   const int episodes = env_int("TACIT_MULTIHOST_EPISODES", 4);
@@ -285,7 +290,7 @@ TEST(LossyLinks, Test2KeepsPlayingUnderLossDelayAndJitter) {
   std::map<std::string, int> ticks_with_mate, ticks;
   long rss_kb_first = 0, rss_kb_max = 0;
   const auto started = Clock::now();
-  poll_until(std::chrono::seconds(70 * episodes + 30), [&] {
+  poll_until(std::chrono::seconds(100 * episodes + 30), [&] {
     obs.statuses->take([&](const msg::AgentStatus& s) {
       ++ticks[s.robot_id()];
       ticks_with_mate[s.robot_id()] += s.teammates_known() > 0;
@@ -325,7 +330,7 @@ TEST(LossyLinks, Test2KeepsPlayingUnderLossDelayAndJitter) {
     EXPECT_GT(c.lost_in, 0u) << "the emulator lost nothing";
   }
   std::printf("figure: agents_rss_kb first=%ld max=%ld\n", rss_kb_first, rss_kb_max);
-  EXPECT_GE(ci.hi, 0.80) << goals << " goals in " << n << " episodes\n" << json;
+  EXPECT_GE(ci.hi, kCleanRateLowerBound) << goals << " goals in " << n << " episodes\n" << json;
   // Teammates stayed in each other's world models most of the time despite the loss.
   for (const std::string id : {"r1", "r2"}) {
     ASSERT_GT(ticks[id], 0) << id;
