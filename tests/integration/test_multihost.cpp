@@ -31,10 +31,9 @@ namespace topics = tacit::contract::topics;
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
-// A domain no other test or eval on this machine holds meanwhile (domain.hpp's lock files):
-// one from the pid alone met another run's sim under load (Signals: the teleop got a lockstep
-// eval's truth, ticks 138514..., and ended early).
-int unique_domain(int spread = 57) { return claim_domain(spread); }
+// Domains come from domain.hpp's lock files (claim_domain), never from the pid alone: one from
+// the pid met another run's sim under load (Signals: the teleop got a lockstep eval's truth,
+// ticks 138514..., and ended early).
 double ms_between(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
@@ -132,7 +131,7 @@ class MultiHostRun {
   std::string dir_;
   std::string server_;
   std::vector<Robot> robots_;
-  int domain_ = unique_domain();
+  int domain_ = claim_domain(57);
   std::string profile_ = "tacit_multihost";
 };
 
@@ -239,7 +238,7 @@ TEST(MultiHost, Test2AcrossHostsThroughTheDiscoveryServerPlaysAsOnOneMachine) {
   ChildProcess local(
       {deploy_dir() + "/tacit", "launch", deploy_dir() + "/scenarios/test2_detections.yaml",
        "--episodes", "3", "--seed", "5", "--report", local_report},
-      {{"TACIT_DOMAIN_ID", std::to_string(unique_domain(1))}, {"TACIT_BUILD_DIR", build_dir()}},
+      {{"TACIT_DOMAIN_ID", std::to_string(claim_domain(1))}, {"TACIT_BUILD_DIR", build_dir()}},
       run.dir() + "/local_launch.txt");
   ASSERT_EQ(local.wait_for(180s), 0) << read_file(run.dir() + "/local_launch.txt");
   const std::string local_json = read_file(local_report);
@@ -548,7 +547,7 @@ TEST(Faults, SimBridgeKilledStopsEveryAgentAndPlayResumesWhenItReturns) {
 // SIGINT and SIGTERM: every Tacit process (sim, agents, recorder, viewer) leaves cleanly, by its
 // own code path, within 2 s.
 TEST(Signals, EveryProcessExitsCleanlyWithinTwoSeconds) {
-  const int domain = unique_domain(3);
+  const int domain = claim_domain(3);
   const std::string dir =
       (std::filesystem::temp_directory_path() / ("tacit_sig_" + std::to_string(getpid()))).string();
   std::filesystem::create_directories(dir);
