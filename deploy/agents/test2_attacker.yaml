@@ -14,11 +14,11 @@
 # Holding the ball, the robot watches for opponents in a wider cone (ball_cone_rad 1.3 rad
 # around its motion instead of 0.8): a defender closing in from the side, or one the holder is
 # turning into, stops it before its body strips the ball off the holder's nose.
-# Closest to a ball that an opponent is at (it holds it, or is about to: within 0.3 m of it),
-# the robot does not stop for that opponent nor steer round it (avoid object, avoid collision's
-# contest_ball_m) but walks on into the ball: a defender holding the ball otherwise stands with
-# it until the timeout, the attacker stopped in front of it (10 of 30 failures of 100 episodes,
-# seed 1, ended so).
+# Closest to a ball that an opponent is at (it holds it, or is about to: within contest_ball_m,
+# 0.3 m, of it), the robot contests the ball: it does not stop for that opponent (avoid
+# collision) nor steer round it (avoid object, off while contesting_ball) but walks on into the
+# ball: a defender holding the ball otherwise stands with it until the timeout, the attacker
+# stopped in front of it (10 of 30 failures of 100 episodes, seed 1, ended so).
 # Holding the ball within 0.6 m of the enemy goal, the robot does not step aside for the
 # defender (avoid object) but pushes on to the goal: stepping aside there, avoid object, avoid
 # collision and go sideline took turns in front of a keeper standing in the goal mouth.
@@ -35,10 +35,11 @@ behaviors:
   sideline: {name: go_sideline, casebase: casebases/go_sideline.csv}
   get_goal: {name: get_object, casebase: casebases/get_object.csv, bind: {object: enemy_goal_open_side}}
 layers:
-  - override: {behavior: avoid, when: "obstacle_ahead(0.5) and not (closest_to_ball and enemy_has_ball(0.3)) and not (has_ball and goal_within(0.6))"}
+  - override: {behavior: avoid, when: "obstacle_ahead(0.5) and not contesting_ball and not (has_ball and goal_within(0.6))"}
   - parallel:
       - {behavior: parallel, when: "not has_ball and ball_known and not closest_to_ball"}
       - {behavior: get_ball, when: "not has_ball and (closest_to_ball or not ball_known)"}
       - {behavior: sideline, when: "has_ball"}
       - {behavior: get_goal, when: "has_ball and goal_within(1.0)", weight: 10}
-avoid_collision: {enabled: true, ball_cone_rad: 1.3, wall_clearance_m: 0.05, wall_back: 0.3, wall_pass: true, contest_ball_m: 0.3}
+avoid_collision: {enabled: true, ball_cone_rad: 1.3, wall_clearance_m: 0.05, wall_back: 0.3, wall_pass: true}
+contest_ball_m: 0.3

@@ -403,27 +403,43 @@ TEST_F(ArbiterTest, HoldingTheBallAvoidCollisionLooksFurtherAheadByTheBallReach)
 }
 
 TEST_F(ArbiterTest, ClosestToTheBallAtAnOpponentTheRobotContestsItWithAContestRadius) {
-  // `toward` walks straight on to the ball 0.2 m ahead, an opponent 0.3 m ahead at it (it
-  // holds the ball, or is about to). By default the robot stops for the opponent; with
-  // contest_ball_m it walks on into the ball.
+  // `toward` walks straight on to the ball 0.6 m ahead, an opponent 0.31 m ahead at it (0.29 m
+  // from it: it holds the ball, or is about to). By default the robot stops for the opponent;
+  // with the arbiter's contest_ball_m it walks on into the ball.
   const auto at_the_ball = [](Vec2 opponent, bool teammate_nearer) {
     WorldBuilder w;
-    w.ball({0.2, 0}).opponent(opponent);
-    if (teammate_nearer) w.teammate("r2", {0.35, 0.12, 0});  // 0.19 m from the ball
+    w.ball({0.6, 0}).opponent(opponent);
+    if (teammate_nearer) w.teammate("r2", {0.55, 0.12, 0});  // 0.13 m from the ball
     return w.build();
   };
   const auto plain =
       make("  - parallel: [{behavior: get_ball}]\n", "avoid_collision: {enabled: true}\n");
   const auto contesting = make("  - parallel: [{behavior: get_ball}]\n",
-                               "avoid_collision: {enabled: true, contest_ball_m: 0.3}\n");
-  expect_command(plain->decide(at_the_ball({0.3, 0}, false)), 0, 0, 0);
-  expect_command(contesting->decide(at_the_ball({0.3, 0}, false)), 1, 0, 0);
+                               "avoid_collision: {enabled: true}\ncontest_ball_m: 0.3\n");
+  expect_command(plain->decide(at_the_ball({0.31, 0}, false)), 0, 0, 0);
+  expect_command(contesting->decide(at_the_ball({0.31, 0}, false)), 1, 0, 0);
   // A teammate nearer the ball goes for it; this robot stops for the opponent as before.
-  expect_command(contesting->decide(at_the_ball({0.3, 0}, true)), 0, 0, 0);
-  // An opponent in the way but away from the ball (0.31 m from it) is still stopped for.
-  expect_command(
-      contesting->decide(at_the_ball({0.25, -0.3}, false)).forward < 1.0 ? Decision{} : Decision{},
-      0, 0, 0);
+  expect_command(contesting->decide(at_the_ball({0.31, 0}, true)), 0, 0, 0);
+  // An opponent in the way (0.29 m off, 0.54 rad right) but away from the ball (0.38 m from
+  // it) is still stopped for: the robot slides past it.
+  const Decision away = contesting->decide(at_the_ball({0.25, -0.15}, false));
+  ASSERT_EQ(away.activation_count, 1u);
+  EXPECT_EQ(away.activations[0].name, "avoid_collision");
+  EXPECT_LT(away.forward, 0.5);
+}
+
+TEST_F(ArbiterTest, TheContestRadiusAlsoDecidesContestingBallInTheLayers) {
+  // One setting for both: the override "obstacle_ahead(0.5) and not contesting_ball" (avoid
+  // object's strafe) stays off exactly when avoid collision walks on into the ball.
+  const auto arbiter = make(
+      "  - parallel: [{behavior: get_ball}]\n"
+      "  - override: {behavior: avoid, when: \"obstacle_ahead(0.5) and not contesting_ball\"}\n",
+      "avoid_collision: {enabled: true}\ncontest_ball_m: 0.3\n");
+  const auto world = [](Vec2 ball) { return WorldBuilder().ball(ball).opponent({0.4, 0}).build(); };
+  expect_command(arbiter->decide(world({0.6, 0})), 1, 0, 0);  // opponent 0.2 m from the ball
+  arbiter->reset();
+  // 0.4 m from the ball: avoid object steps aside, and avoid collision is not triggered.
+  expect_command(arbiter->decide(world({0.8, 0})), 0, -1, 0);
 }
 
 TEST_F(ArbiterTest, HoldingTheBallAvoidCollisionWatchesTheBallConeForADefenderAtTheSide) {

@@ -77,6 +77,32 @@ TEST(Conditions, EnemyHasBallWhenAnOpponentIsAtTheBallAndNoneOfUsHoldsIt) {
       WorldBuilder().ball({0.5, 0}).opponent({0.6, 0}).teammate("r2", {0.4, 0, 0}, true).build()));
 }
 
+TEST(Conditions, ContestingBallIsClosestToABallAnOpponentIsAtWithinTheArbitersRadius) {
+  const auto contesting = [](const world_model::WorldModel& world, double radius_m) {
+    return Condition::parse("contesting_ball")
+        .evaluate(ConditionContext{world, 0.0, BallContest{radius_m}});
+  };
+  const auto at_ball = WorldBuilder().ball({0.5, 0}).opponent({0.75, 0}).build();
+  EXPECT_TRUE(contesting(at_ball, 0.3));
+  EXPECT_FALSE(contesting(at_ball, 0.2));  // 0.25 m from the ball: not at it
+  EXPECT_FALSE(contesting(at_ball, 0.0));  // no contest configured
+  // The same as "closest_to_ball and enemy_has_ball(radius)", which test 2 wrote before.
+  const std::vector<world_model::WorldModel> worlds{
+      at_ball,
+      WorldBuilder().ball({0.5, 0}).opponent({0.75, 0}).teammate("r2", {0.6, 0.1, 0}).build(),
+      WorldBuilder().ball({0.5, 0}).opponent({0.75, 0}).teammate("r2", {0.6, 0, 0}, true).build(),
+      WorldBuilder().holding_ball().opponent({0.3, 0}).build(),
+      WorldBuilder().opponent({0.3, 0}).build(),
+      WorldBuilder().ball({0.5, 0}).opponent({1.0, 0.5}).opponent({0.6, -0.1}).build(),
+  };
+  for (std::size_t i = 0; i < worlds.size(); ++i) {
+    EXPECT_EQ(contesting(worlds[i], 0.3),
+              eval("closest_to_ball and enemy_has_ball(0.3)", worlds[i]))
+        << "world " << i;
+  }
+  EXPECT_FALSE(contesting(worlds[1], 0.3));  // the teammate is nearer the ball
+}
+
 // The world model's ball velocity comes from the robot's own successive sightings; ball_coming
 // holds while the ball rolls at the robot.
 TEST(Conditions, BallComingWhenTheBallRollsAtTheRobot) {

@@ -177,6 +177,30 @@ TEST_F(ConfigErrorTest, StructuralMistakes) {
   EXPECT_NE(std::string(e.what()).find("(expected arbiter, learnt_behavior,"), std::string::npos);
 }
 
+TEST_F(ConfigErrorTest, TheBallContestIsOneTopLevelSetting) {
+  // contesting_ball without the radius would never hold: it is rejected where it is used.
+  auto e = error_for("when: \"obstacle_ahead(0.5)\"",
+                     "when: \"obstacle_ahead(0.5) and not contesting_ball\"");
+  EXPECT_EQ(e.key(), "layers[2].override.when");
+  EXPECT_EQ(e.line(), line("contesting_ball"));
+  EXPECT_NE(std::string(e.what()).find("needs contest_ball_m"), std::string::npos) << e.what();
+
+  // With it, the same condition loads.
+  const auto at = kGood.find("when: \"obstacle_ahead(0.5)\"");
+  std::string text = kGood;
+  text.replace(at, 27, "when: \"obstacle_ahead(0.5) and not contesting_ball\"");
+  EXPECT_NO_THROW(load(text + "contest_ball_m: 0.3\n"));
+
+  // The radius is metres, and avoid collision no longer has a key of its own for it.
+  e = error_for("layers:", "contest_ball_m: 30\nlayers:");
+  EXPECT_EQ(e.key(), "contest_ball_m");
+  EXPECT_EQ(e.line(), line("contest_ball_m: 30"));
+  e = error_for("layers:", "avoid_collision: {enabled: true, contest_ball_m: 0.3}\nlayers:");
+  EXPECT_EQ(e.key(), "avoid_collision.contest_ball_m");
+  EXPECT_EQ(e.line(), line("avoid_collision"));
+  EXPECT_NE(std::string(e.what()).find("moved to the top level"), std::string::npos) << e.what();
+}
+
 // The paper's test 2 attacker (sec. IV) over the shipped case-bases: the right behaviours
 // are active in each situation.
 TEST(ArbiterShippedCaseBases, PaperTest2AttackerSelectsItsBehaviours) {

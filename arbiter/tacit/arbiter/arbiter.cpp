@@ -40,10 +40,17 @@ void reverse_towards(const world_model::WorldModel& world, unsigned walls, Decis
   d.strafe = std::clamp(local.y, -1.0, 1.0);
 }
 
-Condition condition_at(const ConfigNode& node, const std::string& key) {
+Condition condition_at(const ConfigNode& node, const std::string& key,
+                       const ArbiterSettings& settings) {
   const auto text = node.get<std::string>(key);
   try {
-    return Condition::parse(text);
+    Condition c = Condition::parse(text);
+    if (c.uses(ConditionAtom::kContestingBall) && !(settings.contest.radius_m > 0)) {
+      node.fail(key, "contesting_ball in \"" + text +
+                         "\" needs contest_ball_m (metres, at the top level of the agent "
+                         "configuration)");
+    }
+    return c;
   } catch (const ConditionError& e) {
     node.fail(key, "bad condition \"" + text + "\": " + e.what());
   }
@@ -57,10 +64,16 @@ double weight_at(const ConfigNode& node) {
 
 }  // namespace
 
+ArbiterSettings ArbiterSettings::from_config(const ConfigNode& root) {
+  ArbiterSettings s;
+  if (auto n = root.maybe_child("avoid_collision")) s.avoid = AvoidCollisionParams::from_config(*n);
+  s.contest.radius_m = root.number_or("contest_ball_m", s.contest.radius_m, 0.0, 1.0);
+  return s;
+}
+
 std::unique_ptr<Arbiter> Arbiter::from_config(const ConfigNode& root) {
-  AvoidCollisionParams avoid;
-  if (auto n = root.maybe_child("avoid_collision")) avoid = AvoidCollisionParams::from_config(*n);
-  std::unique_ptr<Arbiter> a(new Arbiter("arbiter", avoid));
+  const ArbiterSettings settings = ArbiterSettings::from_config(root);
+  std::unique_ptr<Arbiter> a(new Arbiter("arbiter", settings));
 
   const ConfigNode behaviors = root.child("behaviors");
   const std::vector<std::string> names = behaviors.keys();
@@ -94,7 +107,7 @@ std::unique_ptr<Arbiter> Arbiter::from_config(const ConfigNode& root) {
         m.expect_only({"behavior", "when", "weight"});
         Entry e;
         e.behavior = behavior_at(m);
-        e.when = m.has("when") ? condition_at(m, "when") : Condition::always();
+        e.when = m.has("when") ? condition_at(m, "when", settings) : Condition::always();
         e.weight = weight_at(m);
         l.entries.push_back(std::move(e));
       }
@@ -108,13 +121,13 @@ std::unique_ptr<Arbiter> Arbiter::from_config(const ConfigNode& root) {
         Entry e;
         e.behavior = behavior_at(s);
         if (s.has("until")) {
-          e.until = condition_at(s, "until");
+          e.until = condition_at(s, "until", settings);
         } else if (i + 1 < steps.size()) {
           s.fail("until", "missing: without it the steps after this one never run");
         }
         if (s.has("back_when")) {
           if (i == 0) s.fail("back_when", "the first step has no step before it to go back to");
-          e.back_when = condition_at(s, "back_when");
+          e.back_when = condition_at(s, "back_when", settings);
         }
         e.weight = weight_at(s);
         l.entries.push_back(std::move(e));
@@ -126,8 +139,8 @@ std::unique_ptr<Arbiter> Arbiter::from_config(const ConfigNode& root) {
       o.expect_only({"behavior", "when", "until", "wall_margin_m"});
       Entry e;
       e.behavior = behavior_at(o);
-      e.when = condition_at(o, "when");
-      if (o.has("until")) e.until = condition_at(o, "until");
+      e.when = condition_at(o, "when", settings);
+      if (o.has("until")) e.until = condition_at(o, "until", settings);
       e.wall_margin_m = o.number_or("wall_margin_m", 0.0, 0.0, 1.0);
       l.entries.push_back(std::move(e));
     } else {
@@ -148,9 +161,9 @@ std::unique_ptr<Arbiter> Arbiter::from_config(const ConfigNode& root) {
   return a;
 }
 
-std::unique_ptr<Arbiter> Arbiter::single(BoundBehavior behavior, const AvoidCollisionParams& avoid,
+std::unique_ptr<Arbiter> Arbiter::single(BoundBehavior behavior, const ArbiterSettings& settings,
                                          const char* name) {
-  std::unique_ptr<Arbiter> a(new Arbiter(name, avoid));
+  std::unique_ptr<Arbiter> a(new Arbiter(name, settings));
   a->behaviors_.push_back(std::move(behavior));
   Layer l;
   l.kind = LayerKind::kParallel;
@@ -239,7 +252,8 @@ Decision Arbiter::blend(const world_model::WorldModel& world,
 }
 
 Decision Arbiter::decide(const world_model::WorldModel& world) const noexcept {
-  const ConditionContext context{world, moving_direction_rad(previous_forward_, previous_strafe_)};
+  const ConditionContext context{world, moving_direction_rad(previous_forward_, previous_strafe_),
+                                 settings_.contest};
   update_state(context);
   std::optional<Decision> chosen;
   for (std::size_t i = 0; i < layers_.size() && !chosen; ++i) {
@@ -259,7 +273,10 @@ Decision Arbiter::decide(const world_model::WorldModel& world) const noexcept {
     chosen = out.decision;
   }
   Decision d = chosen ? *chosen : blend(world, context);
-  if (auto emergency = avoid_collision(world, d, avoid_, &avoid_state_)) d = *emergency;
+  if (auto emergency =
+          avoid_collision(world, d, settings_.avoid, settings_.contest, &avoid_state_)) {
+    d = *emergency;
+  }
   previous_forward_ = d.forward;
   previous_strafe_ = d.strafe;
   return d;

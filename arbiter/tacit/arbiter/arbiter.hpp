@@ -21,6 +21,7 @@
 //         - {behavior: get_goal, until: "goal_within(0.3)", back_when: "not has_ball"}
 //     - override: {behavior: avoid, when: "obstacle_ahead(0.5)", wall_margin_m: 0.3}
 //   avoid_collision: {enabled: true}   # optional; see AvoidCollisionParams
+//   contest_ball_m: 0.3         # optional (0: off); the ball contest, see ball_contest.hpp
 //
 // Each period:
 //  1. Override layers update: an idle override triggers when its `when` holds and, once
@@ -56,20 +57,31 @@
 #include <vector>
 
 #include "tacit/arbiter/avoid_collision.hpp"
+#include "tacit/arbiter/ball_contest.hpp"
 #include "tacit/arbiter/bound_behavior.hpp"
 #include "tacit/arbiter/conditions.hpp"
 #include "tacit/arbiter/controller.hpp"
 
 namespace tacit::arbiter {
 
+// The arbiter's settings besides its behaviours and layers, each read once from the top
+// level of the agent configuration and used by every part of the arbiter that needs it.
+struct ArbiterSettings {
+  AvoidCollisionParams avoid;  // avoid_collision: (optional)
+  BallContest contest;         // contest_ball_m: (optional, metres; 0 off) avoid collision's
+                               // and contesting_ball's ball contest
+  // Throws ConfigError naming file, line and key.
+  static ArbiterSettings from_config(const ConfigNode& root);
+};
+
 class Arbiter final : public Controller {
  public:
-  // Reads `behaviors`, `layers` and `avoid_collision` of the agent configuration; throws
-  // ConfigError naming file, line and key.
+  // Reads `behaviors`, `layers`, `avoid_collision` and `contest_ball_m` of the agent
+  // configuration; throws ConfigError naming file, line and key.
   static std::unique_ptr<Arbiter> from_config(const ConfigNode& root);
   // One behaviour driving alone: a parallel set whose one member is always active. `name`
   // (what name() returns) must outlive the arbiter: pass a string literal.
-  static std::unique_ptr<Arbiter> single(BoundBehavior behavior, const AvoidCollisionParams& avoid,
+  static std::unique_ptr<Arbiter> single(BoundBehavior behavior, const ArbiterSettings& settings,
                                          const char* name);
 
   // The bound_object views of the result point into this arbiter.
@@ -106,13 +118,13 @@ class Arbiter final : public Controller {
     unsigned mirrored_walls = 0;
   };
 
-  Arbiter(const char* name, const AvoidCollisionParams& avoid) : name_(name), avoid_(avoid) {}
+  Arbiter(const char* name, const ArbiterSettings& settings) : name_(name), settings_(settings) {}
   void update_state(const ConditionContext& context) const noexcept;
   Decision blend(const world_model::WorldModel& world,
                  const ConditionContext& context) const noexcept;
 
   const char* name_;
-  AvoidCollisionParams avoid_;
+  ArbiterSettings settings_;
   std::vector<BoundBehavior> behaviors_;  // fixed after construction: decisions point into it
   std::vector<Layer> layers_;
 

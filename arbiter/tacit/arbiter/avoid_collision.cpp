@@ -8,10 +8,15 @@
 namespace tacit::arbiter {
 
 AvoidCollisionParams AvoidCollisionParams::from_config(const ConfigNode& node) {
+  if (node.has("contest_ball_m")) {
+    node.fail("contest_ball_m",
+              "moved to the top level of the agent configuration (contest_ball_m: an arbiter-level "
+              "setting that avoid collision and the condition contesting_ball both use)");
+  }
   node.expect_only({"enabled", "trigger_distance_m", "cone_rad", "ball_reach_m", "ball_cone_rad",
                     "pass_aligned_rad", "pass_max_behind_m", "pass_lane_m", "turn_gain",
-                    "commit_to_pass", "wall_clearance_m", "wall_cone_rad", "wall_back", "wall_pass",
-                    "contest_ball_m"});
+                    "commit_to_pass", "wall_clearance_m", "wall_cone_rad", "wall_back",
+                    "wall_pass"});
   AvoidCollisionParams p;
   p.enabled = node.get_or<bool>("enabled", p.enabled);
   p.trigger_distance_m = node.number_or("trigger_distance_m", p.trigger_distance_m, 0.0, 2.0);
@@ -27,7 +32,6 @@ AvoidCollisionParams AvoidCollisionParams::from_config(const ConfigNode& node) {
   p.wall_cone_rad = node.number_or("wall_cone_rad", p.wall_cone_rad, 0.0, kPi / 2);
   p.wall_back = node.number_or("wall_back", p.wall_back, 0.0, 1.0);
   p.wall_pass = node.get_or<bool>("wall_pass", p.wall_pass);
-  p.contest_ball_m = node.number_or("contest_ball_m", p.contest_ball_m, 0.0, 1.0);
   return p;
 }
 
@@ -62,7 +66,7 @@ bool wall_ahead(const world_model::WorldModel& world, const AvoidCollisionParams
 std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
                                         const Decision& proposed,
                                         const AvoidCollisionParams& params,
-                                        AvoidCollisionState* state) {
+                                        const BallContest& contest, AvoidCollisionState* state) {
   if (!params.enabled) return std::nullopt;
   const Pose2& me = world.self_pose();
   const world_model::Teammate* mate = world.holding_ball() ? world.nearest_teammate() : nullptr;
@@ -130,10 +134,9 @@ std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
   for (const auto& t : world.teammates()) {
     check(t.pose.position(), params.trigger_distance_m, params.cone_rad);
   }
-  const bool contest = params.contest_ball_m > 0 && !holding && world.ball() &&
-                       !world.teammate_has_ball() && world.closest_to_ball();
+  const bool contest_possible = contest.possible(world);
   for (const auto& o : world.opponents()) {
-    if (contest && (o.position - world.ball()->position).norm() < params.contest_ball_m) continue;
+    if (contest_possible && contest.at_ball(world, o.position)) continue;
     check(o.position, opponent_trigger, opponent_cone);
   }
   if (!imminent) return std::nullopt;

@@ -9,6 +9,7 @@
 
 #include <optional>
 
+#include "tacit/arbiter/ball_contest.hpp"
 #include "tacit/arbiter/decision.hpp"
 #include "tacit/config.hpp"
 #include "tacit/world_model/world_model.hpp"
@@ -50,10 +51,7 @@ struct AvoidCollisionParams {
   double wall_cone_rad = 1.0;
   double wall_back = 0.6;
   bool wall_pass = true;  // false: at a wall, only back off (passes only for robots in the way)
-  // Without the ball and closest to it, an opponent nearer than this to the believed ball is
-  // not a robot to stop for but the one to take the ball from (it holds it, or is about to):
-  // the robot walks on into the ball. 0 (the default): every opponent is stopped for.
-  double contest_ball_m = 0.0;
+  // (The ball contest, contest_ball_m, is an arbiter-level setting: see ball_contest.hpp.)
   static AvoidCollisionParams from_config(const ConfigNode& node);
 };
 
@@ -62,11 +60,13 @@ struct AvoidCollisionState {
   bool passing = false;  // turning to pass (commit_to_pass)
 };
 
-// The override for `proposed`, or nothing when no collision is imminent. `state` (optional)
-// carries the commitment to a pass between periods.
+// The override for `proposed`, or nothing when no collision is imminent. An opponent the
+// robot contests the ball with (`contest`) is not one to stop for: the robot walks on into
+// the ball. `state` (optional) carries the commitment to a pass between periods.
 std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
                                         const Decision& proposed,
                                         const AvoidCollisionParams& params,
+                                        const BallContest& contest = {},
                                         AvoidCollisionState* state = nullptr);
 
 }  // namespace tacit::arbiter

@@ -34,13 +34,14 @@ struct AtomSpec {
   Signature signature;
 };
 
-constexpr std::array<AtomSpec, 11> kAtoms{{
+constexpr std::array<AtomSpec, 12> kAtoms{{
     {"true", ConditionAtom::kTrue, Signature::kNone},
     {"false", ConditionAtom::kFalse, Signature::kNone},
     {"has_ball", ConditionAtom::kHasBall, Signature::kNone},
     {"closest_to_ball", ConditionAtom::kClosestToBall, Signature::kNone},
     {"teammate_has_ball", ConditionAtom::kTeammateHasBall, Signature::kNone},
     {"enemy_has_ball", ConditionAtom::kEnemyHasBall, Signature::kOptionalDistance},
+    {"contesting_ball", ConditionAtom::kContestingBall, Signature::kNone},
     {"ball_known", ConditionAtom::kBallKnown, Signature::kNone},
     {"ball_coming", ConditionAtom::kBallComing, Signature::kOptionalSpeed},
     {"obstacle_ahead", ConditionAtom::kObstacleAhead, Signature::kDistanceAngle},
@@ -350,6 +351,11 @@ Condition Condition::parse(std::string_view text) {
   return c;
 }
 
+bool Condition::uses(ConditionAtom atom) const {
+  return std::any_of(program_.begin(), program_.end(),
+                     [&](const Op& op) { return op.code == OpCode::kAtom && op.atom == atom; });
+}
+
 bool Condition::evaluate(const ConditionContext& context) const noexcept {
   std::array<bool, kMaxDepth> stack{};
   std::size_t top = 0;  // number of values on the stack; parse() proved it stays in range
@@ -396,6 +402,8 @@ bool Condition::evaluate_atom(const Op& op, const ConditionContext& context) noe
                            return (o.position - ball).norm() < op.distance_m;
                          });
     }
+    case ConditionAtom::kContestingBall:
+      return context.contest.contesting(world);
     case ConditionAtom::kBallKnown:
       return world.ball().has_value();
     case ConditionAtom::kBallComing: {

@@ -15,6 +15,9 @@
 //   teammate_has_ball            a teammate reports holding the ball
 //   enemy_has_ball[(radius)]     an opponent is within radius (0.25) of the ball while neither
 //                                this robot nor a teammate holds it
+//   contesting_ball              this robot contests the ball with an opponent at it
+//                                (ball_contest.hpp: closest_to_ball and enemy_has_ball(r), r the
+//                                arbiter-level contest_ball_m, which must then be set)
 //   ball_known                   the world model has a ball belief
 //   ball_coming[(speed)]         the ball rolls faster than speed (0.3 m/s) towards this robot
 //                                (its line passes within 0.35 m), held by no one of the team
@@ -37,6 +40,7 @@
 #include <string_view>
 #include <vector>
 
+#include "tacit/arbiter/ball_contest.hpp"
 #include "tacit/arbiter/bindings.hpp"
 #include "tacit/world_model/world_model.hpp"
 
@@ -60,6 +64,7 @@ enum class ConditionAtom : std::uint8_t {
   kClosestToBall,
   kTeammateHasBall,
   kEnemyHasBall,
+  kContestingBall,
   kBallKnown,
   kBallComing,
   kObstacleAhead,
@@ -71,6 +76,7 @@ enum class ConditionAtom : std::uint8_t {
 struct ConditionContext {
   const world_model::WorldModel& world;
   double moving_direction_rad = 0;  // robot frame; 0 straight ahead
+  BallContest contest{};            // the arbiter's (contesting_ball)
 };
 
 // The moving direction of a command (robot frame): where its translation points, or straight
@@ -85,6 +91,8 @@ class Condition {
 
   bool evaluate(const ConditionContext& context) const noexcept;
   const std::string& text() const { return text_; }
+  // Does the condition mention `atom` (a configuration check: contesting_ball needs a radius)?
+  bool uses(ConditionAtom atom) const;
 
   // The evaluation stack is fixed-size; deeper expressions are rejected by parse().
   static constexpr std::size_t kMaxDepth = 32;

@@ -39,8 +39,8 @@ AgentConfig AgentConfig::load(const std::string& path) {
 
 AgentConfig AgentConfig::from_config(const ConfigNode& root) {
   root.expect_only({"controller", "placeholder", "behavior", "behaviors", "layers",
-                    "avoid_collision", "localization", "world_model", "expect_trainer",
-                    "corrective_training"});
+                    "avoid_collision", "contest_ball_m", "localization", "world_model",
+                    "expect_trainer", "corrective_training"});
   AgentConfig c;
   c.file = root.file();
   c.expect_trainer = root.get_or<bool>("expect_trainer", false);
