@@ -654,6 +654,15 @@ TEST(Bindings, EnemyGoalOpenSideIsTheMiddleOfTheWiderGapTheKeeperLeaves) {
   // 0.5 m from the goal centre is the reach; a robot just beyond it keeps nothing.
   expect_at(open_side(Vec2{0.5, 0.1}), {1.0, 0.0});
   expect_at(open_side(Vec2{0.55, 0.1}), {1.0, -0.075});
+  // Of two opponents near the goal, the nearer its centre keeps it (whichever is listed first).
+  for (const bool keeper_first : {true, false}) {
+    WorldBuilder w(me);
+    const Vec2 keeper{0.9, -0.1}, other{0.7, 0.2};
+    w.opponent(keeper_first ? keeper : other).opponent(keeper_first ? other : keeper);
+    const auto where = resolve(ObjectBinding::kEnemyGoalOpenSide, w.build());
+    ASSERT_TRUE(where.has_value());
+    expect_at(*where, {1.0, 0.075});
+  }
   // The same for the yellow team, whose enemy goal is at (-1, 0).
   world_model::WorldModel yellow("r3", Team::kYellow, FieldModel::standard(), {});
   const Pose2 at{-0.5, 0, kPi};

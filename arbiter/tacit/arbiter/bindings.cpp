@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <limits>
 #include <utility>
 
 namespace tacit::arbiter {
@@ -21,13 +20,8 @@ constexpr std::array<std::pair<ObjectBinding, std::string_view>, 7> kNames{{
 // The middle of the wider gap between the keeper's centre and a post, on the goal line.
 Vec2 open_side(const world_model::WorldModel& world) {
   const Vec2 goal = world.field().enemy_goal(world.team());
-  const world_model::Opponent* keeper = nullptr;
-  double best = kKeeperReachM;
-  for (const auto& o : world.opponents()) {
-    const double d = (o.position - goal).norm();
-    if (d < best) best = d, keeper = &o;
-  }
-  if (!keeper) return goal;
+  const world_model::Opponent* keeper = world.nearest_opponent_to(goal);
+  if (!keeper || !((keeper->position - goal).norm() < kKeeperReachM)) return goal;
   const double post = 0.5 * world.field().goal_width_m;
   const double y = std::clamp(keeper->position.y - goal.y, -post, post);
   const double far_post = y >= 0 ? -post : post;  // exactly central: the -y side

@@ -118,11 +118,16 @@ const Teammate* WorldModel::nearest_teammate() const {
 }
 
 std::optional<Vec2> WorldModel::nearest_opponent() const {
-  std::optional<Vec2> best;
+  if (const Opponent* o = nearest_opponent_to(self_pose_.position())) return o->position;
+  return std::nullopt;
+}
+
+const Opponent* WorldModel::nearest_opponent_to(Vec2 point) const {
+  const Opponent* best = nullptr;
   double best_d = std::numeric_limits<double>::infinity();
   for (const Opponent& o : opponents_) {
-    const double d = (o.position - self_pose_.position()).norm();
-    if (d < best_d) best_d = d, best = o.position;
+    const double d = (o.position - point).norm();
+    if (d < best_d) best_d = d, best = &o;
   }
   return best;
 }

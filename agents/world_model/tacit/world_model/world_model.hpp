@@ -86,6 +86,8 @@ class WorldModel {
   bool teammate_has_ball() const;
   const Teammate* nearest_teammate() const;
   std::optional<Vec2> nearest_opponent() const;
+  // The known opponent nearest `point` (the first listed of equally near ones), if any.
+  const Opponent* nearest_opponent_to(Vec2 point) const;
   // True when no known teammate is closer to the believed ball than this robot.
   bool closest_to_ball() const;
 
