@@ -11,6 +11,7 @@
 
 #include "tacit/agent/agent_core.hpp"
 #include "tacit/contract/dds.hpp"
+#include "tacit/contract/shell.hpp"
 #include "tacit/perception/detector.hpp"
 
 namespace {
@@ -654,8 +655,7 @@ int main(int argc, char** argv) {
                  "colour table YAML for camera images (default: the shipped one)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error");
   CLI11_PARSE(app, argc, argv);
-  spdlog::set_level(spdlog::level::from_str(log_level));
-  spdlog::set_pattern("[%H:%M:%S.%e] [agent " + robot + "] [%l] %v");
+  tacit::contract::shell::start_logging(log_level, "agent " + robot);
 
   if (!tacit::contract::valid_robot_id(robot)) {
     fmt::print(stderr, "tacit-agent: --robot '{}': must match [a-z0-9_]{{1,16}}\n", robot);
@@ -666,13 +666,6 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "tacit-agent: --team '{}': must be blue or yellow\n", team_str);
     return tacit::kExitBadInput;
   }
-  try {
-    return run(robot, *team, config, colour_table);
-  } catch (const tacit::ConfigError& e) {
-    fmt::print(stderr, "tacit-agent: {}\n", e.what());
-    return tacit::kExitBadInput;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "tacit-agent: {}\n", e.what());
-    return 1;
-  }
+  return tacit::contract::shell::run_reporting_errors(
+      "tacit-agent", [&] { return run(robot, *team, config, colour_table); });
 }

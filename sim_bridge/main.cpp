@@ -12,15 +12,14 @@
 #include <thread>
 
 #include "tacit/contract/dds.hpp"
+#include "tacit/contract/shell.hpp"
 #include "tacit/sim/scenario.hpp"
 #include "tacit/sim/stepper.hpp"
 
 namespace {
 
 using namespace tacit;
-namespace msg = tacit::msg;
-namespace topics = tacit::contract::topics;
-using Clock = std::chrono::steady_clock;
+using namespace tacit::contract::shell;
 
 struct EpisodeResult {
   std::uint32_t episode = 0;
@@ -541,10 +540,9 @@ int main(int argc, char** argv) {
                "print 'true' if the scenario turns DDS Security on, else 'false', and exit");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error");
   CLI11_PARSE(app, argc, argv);
-  spdlog::set_level(spdlog::level::from_str(log_level));
-  spdlog::set_pattern("[%H:%M:%S.%e] [sim] [%l] %v");
+  start_logging(log_level, "sim");
 
-  try {
+  return run_reporting_errors("tacit-sim", [&] {
     tacit::sim::Scenario scenario = tacit::sim::Scenario::load(scenario_path);
     if (print_robots) {
       for (const auto& r : scenario.robots) {
@@ -591,11 +589,5 @@ int main(int argc, char** argv) {
          (results.empty() || results.back().outcome != tacit::sim::EpisodeOutcome::kRunning ||
           results.back().reset));
     return complete ? 0 : 1;
-  } catch (const tacit::ConfigError& e) {
-    fmt::print(stderr, "tacit-sim: {}\n", e.what());
-    return tacit::kExitBadInput;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "tacit-sim: {}\n", e.what());
-    return 1;
-  }
+  });
 }

@@ -17,6 +17,7 @@
 
 #include "tacit/config.hpp"
 #include "tacit/contract/dds.hpp"
+#include "tacit/contract/shell.hpp"
 #include "tacit/teleop/belief_by_tick.hpp"
 #include "tacit/teleop/demonstrator.hpp"
 #include "tacit/teleop/joystick_source.hpp"
@@ -449,8 +450,7 @@ int main(int argc, char** argv) {
   app.add_option("--joystick-config", o.joystick_config, "joystick: axis map YAML");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error");
   CLI11_PARSE(app, argc, argv);
-  spdlog::set_level(spdlog::level::from_str(log_level));
-  spdlog::set_pattern("[%H:%M:%S.%e] [teleop " + o.robot + "] [%l] %v");
+  tacit::contract::shell::start_logging(log_level, "teleop " + o.robot);
 
   if (!tacit::contract::valid_robot_id(o.robot)) {
     fmt::print(stderr, "tacit-teleop: --robot '{}': must match [a-z0-9_]{{1,16}}\n", o.robot);

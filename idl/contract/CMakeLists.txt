@@ -1,7 +1,8 @@
 # tacit_dds: the topic table, sample validation and thin Fast DDS helpers for the shells
-# (with DDS Security for participants when a security directory is given).
+# (with DDS Security for participants when a security directory is given), and what the
+# shells' main() functions share (shell.hpp).
 add_library(tacit_dds STATIC tacit/contract/dds.cpp tacit/contract/validate.cpp
-                             tacit/contract/security.cpp)
+                             tacit/contract/security.cpp tacit/contract/shell.cpp)
 target_include_directories(tacit_dds PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(tacit_dds PUBLIC tacit_msgs tacit_common spdlog::spdlog Threads::Threads
                                 PRIVATE ${CMAKE_DL_LIBS})

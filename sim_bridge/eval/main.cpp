@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "tacit/contract/dds.hpp"
+#include "tacit/contract/shell.hpp"
 #include "tacit/eval/judges.hpp"
 #include "tacit/eval/report.hpp"
 #include "tacit/sim/scenario.hpp"
@@ -21,9 +22,7 @@
 namespace {
 
 using namespace tacit;
-namespace msg = tacit::msg;
-namespace topics = tacit::contract::topics;
-using Clock = std::chrono::steady_clock;
+using namespace tacit::contract::shell;
 
 // Completed passes: the ball leaves one attacker and the next holder is a teammate.
 class PassCounter {
@@ -325,16 +324,9 @@ int main(int argc, char** argv) {
   app.add_option("--trace", trace, "write every truth frame to this CSV (where everything was)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error");
   CLI11_PARSE(app, argc, argv);
-  spdlog::set_level(spdlog::level::from_str(log_level));
-  spdlog::set_pattern("[%H:%M:%S.%e] [eval] [%l] %v");
-  try {
+  start_logging(log_level, "eval");
+  return run_reporting_errors("tacit-eval", [&] {
     return run(scenario, episodes, static_cast<std::uint64_t>(seed), given_seeds, out, timeout_s,
                trace);
-  } catch (const tacit::ConfigError& e) {
-    fmt::print(stderr, "tacit-eval: {}\n", e.what());
-    return tacit::kExitBadInput;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "tacit-eval: {}\n", e.what());
-    return 1;
-  }
+  });
 }

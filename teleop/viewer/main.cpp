@@ -28,6 +28,7 @@
 
 #include "tacit/config.hpp"
 #include "tacit/contract/dds.hpp"
+#include "tacit/contract/shell.hpp"
 #include "tacit/viewer/camera_view.hpp"
 #include "tacit/viewer/recording.hpp"
 #include "tacit/viewer/render.hpp"
@@ -639,8 +640,7 @@ int main(int argc, char** argv) {
       return tacit::kExitBadInput;
     }
   }
-  spdlog::set_level(spdlog::level::from_str(o.log_level));
-  spdlog::set_pattern("[%H:%M:%S.%e] [viewer] [%l] %v");
+  tacit::contract::shell::start_logging(o.log_level, "viewer");
   // OpenCV reports its own failures through return values we check; keep stderr to ours.
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
 
@@ -650,7 +650,7 @@ int main(int argc, char** argv) {
     spdlog::warn("DISPLAY={} does not answer; going on headless", display);
     window = false;
   }
-  try {
+  return tacit::contract::shell::run_reporting_errors("tacit-viewer", [&] {
     ViewerApp viewer(o, window);
     if (auto err = viewer.open_outputs()) {
       fmt::print(stderr, "tacit-viewer: {}\n", *err);
@@ -662,11 +662,5 @@ int main(int argc, char** argv) {
                  o.snapshots.empty() ? "" : ", snapshots in " + o.snapshots);
     viewer.run(participant);
     return 0;
-  } catch (const tacit::ConfigError& e) {
-    fmt::print(stderr, "tacit-viewer: {}\n", e.what());
-    return tacit::kExitBadInput;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "tacit-viewer: {}\n", e.what());
-    return 1;
-  }
+  });
 }
