@@ -303,6 +303,14 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       config.expect_trainer ? std::chrono::milliseconds(10000) : std::chrono::milliseconds(200);
   Clock::time_point waiting_for_trainer_since{};
   std::uint64_t training_seq = 0;
+  // Training samples are reliable but volatile: one written before the recorder's reader has
+  // matched never reaches it. A trainer's recorder comes with its commands (tacit-teleop makes
+  // its reader first) but may match a little after them, so when training starts with no
+  // recorder matched the robot waits for one, this long; samples written with none matched
+  // are counted.
+  constexpr auto kMaxWaitForRecorder = std::chrono::seconds(2);
+  bool was_training = false;
+  std::uint64_t training_unrecorded = 0;
   // A teammate not heard from (pose or status) for the pose liveliness lease (the lease every
   // pose writer offers, pose_writer in the XML profiles) while this robot plays on is gone: its
   // process died or its link is down. It leaves the world model at once and comes back with its
@@ -615,7 +623,15 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       }
       last_status = status;
       stepped_at = Clock::now();
+      if (training && !was_training && training_out.matched() == 0 &&
+          !training_out.wait_for_reader(kMaxWaitForRecorder)) {
+        spdlog::warn("agent {}: training, but no recorder (a reader of {}) matched after {} s",
+                     robot, contract::topic_name(topics::kTrainingSample, robot),
+                     kMaxWaitForRecorder.count());
+      }
+      was_training = training;
       if (training) {
+        if (training_out.matched() == 0) ++training_unrecorded;
         training_out.write(
             training_sample(core, s, label, trainer->behavior().to_string(), ++training_seq));
       }
@@ -631,6 +647,10 @@ int run(const std::string& robot, Team team, const std::string& config_path,
   if (drop_pose_every > 0) {
     spdlog::info("agent {}: {} poses left out (TACIT_TEST_DROP_POSE_EVERY={})", robot,
                  poses_left_out, drop_pose_every);
+  }
+  if (training_unrecorded > 0) {
+    spdlog::warn("agent {}: {} of {} training samples sent with no recorder matched (lost)", robot,
+                 training_unrecorded, training_seq);
   }
   const int expired = expired_roster + expired_mates + expired_trainer;
   spdlog::log(expired > 0 && lockstep ? spdlog::level::warn : spdlog::level::info,

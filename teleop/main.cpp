@@ -300,6 +300,8 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
   std::optional<std::pair<std::uint32_t, std::uint64_t>> sensed;  // newest sensing heard
   Clock::time_point waiting_since{};
   constexpr auto kMaxWaitForBelief = std::chrono::seconds(10);
+  constexpr auto kMaxWaitForRobot = std::chrono::seconds(5);
+  bool robot_unheard = false;  // no reader of the robot's teleop topic within kMaxWaitForRobot
   const auto answer = [&](const msg::SimTruth& t) {
     bool found = false;
     teleop::TruthSnapshot snap = snapshot(t, o.robot, team, found);
@@ -367,14 +369,15 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
     }
     // The first command only once the robot's reader is matched: a command written before
     // (volatile) is lost, the robot then waits 10 s and goes on without it, and the run is not
-    // the same as one where it came.
-    for (int i = 0; seq == 0 && teleop_out.matched() == 0 && i < 500; ++i) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    // the same as one where it came. No reader by then: nothing drives that robot.
+    if (seq == 0 && !teleop_out.wait_for_reader(kMaxWaitForRobot)) {
+      robot_unheard = true;
+      return;
     }
     teleop_out.write(teleop_command(o.robot, o.behavior, ++seq, t.tick(), t.stamp(), true,
                                     c.forward, c.strafe, c.turn, c.action));
   };
-  while (!contract::shutdown_requested() && !finished) {
+  while (!contract::shutdown_requested() && !finished && !robot_unheard) {
     waiter.wait(std::chrono::milliseconds(100));
     samples->take(record);
     game->take([&](const msg::GameState& g) {
@@ -416,6 +419,14 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
              recorder.gaps(), recorder.failed(), trained_s, o.log_path);
   if (demo.runs() > 0 || demo.rejected_starts() > 0) {
     fmt::print("runs={} starts_turned_down={}\n", demo.runs(), demo.rejected_starts());
+  }
+  if (robot_unheard) {
+    std::fflush(stdout);
+    fmt::print(stderr,
+               "tacit-teleop: no reader of {} (robot {}'s agent) matched within {} s of the "
+               "sim's first tick; is the agent running on this DDS domain?\n",
+               contract::topic_name(topics::kTeleop, o.robot), o.robot, kMaxWaitForRobot.count());
+    return 1;
   }
   return recorder.failed() == 0 ? 0 : 1;
 }

@@ -13,12 +13,14 @@
 
 #include "domain.hpp"
 #include "process.hpp"
+#include "tacit/contract/dds.hpp"
 #include "tacit/training/training_log.hpp"
 
 namespace tacit::testing {
 namespace {
 
 using namespace std::chrono_literals;
+namespace topics = tacit::contract::topics;
 
 struct TrainingRun {
   int domain = claim_domain(101);
@@ -176,6 +178,93 @@ TEST(Training, APlayingDemonstratorDrivesAnEvalsEpisodesAndNeverEndsThem) {
   std::set<std::uint64_t> seen_episodes;
   for (const auto& r : read.records) seen_episodes.insert(r.episode);
   EXPECT_LE(seen_episodes.size(), 3u) << "the trainer started episodes of its own";
+}
+
+// The scripted trainer's first command waits for the robot's teleop reader. When none comes
+// (here the test plays r1 in the sim, answering every tick, but has no teleop reader), the
+// trainer says what it waited for in one line and exits non-zero; it used to send its
+// commands into the void and train nothing for as long as it was told to.
+TEST(Training, ADemonstratorWhoseRobotNeverListensSaysSoAndExitsNonZero) {
+  TrainingRun run;
+  contract::Participant robot({.name = "test_r1", .domain_id = run.domain});
+  auto sensing = robot.reader(topics::kSensing, "r1");
+  auto cmd_out = robot.writer(topics::kCommand, "r1");
+  auto status_out = robot.writer(topics::kAgentStatus, "r1");
+  ChildProcess sim({build_dir() + "/bin/tacit-sim", "--scenario",
+                    deploy_dir() + "/scenarios/train_get_object.yaml", "--log-level", "warn"},
+                   run.env(), run.dir + "/sim.log");
+  auto teleop =
+      run.teleop({"--behavior", "get_object", "--log", run.dir + "/g.csv", "--duration-s", "3000"});
+  std::optional<int> code;
+  const auto deadline = std::chrono::steady_clock::now() + 40s;
+  while (!code && std::chrono::steady_clock::now() < deadline) {
+    sensing->take([&](const msg::RobotSensing& s) {
+      msg::MotionCommand c;
+      c.robot_id("r1");
+      c.tick(s.tick());
+      c.stamp(s.stamp());
+      cmd_out.write(c);
+      msg::AgentStatus st;
+      st.robot_id("r1");
+      st.tick(s.tick());
+      st.stamp(s.stamp());
+      status_out.write(st);
+    });
+    if (!teleop->running()) code = teleop->wait_for(0ms);
+    std::this_thread::sleep_for(1ms);
+  }
+  sim.signal(SIGINT);
+  EXPECT_TRUE(sim.wait_for(10s));
+  const std::string log = read_file(run.dir + "/teleop.log");
+  ASSERT_TRUE(code) << "the trainer went on without its robot's reader\n" << log;
+  EXPECT_EQ(*code, 1) << log;
+  EXPECT_NE(log.find("no reader of " + contract::topic_name(topics::kTeleop, "r1")),
+            std::string::npos)
+      << log;
+}
+
+// Training samples are reliable and volatile: one the robot sent before the recorder's reader
+// matched was lost, and nobody counted it (the recorder counts gaps after its first sample).
+// The robot now waits for a recorder when training starts. Here the test is a trainer whose
+// recorder comes 0.3 s after its first command: it still gets the robot's first sample.
+TEST(Training, SamplesTheRobotSendsBeforeTheRecorderMatchesAreNotLost) {
+  TrainingRun run;
+  auto sim = run.launch("train_get_object.yaml");
+  contract::Participant trainer({.name = "test_trainer", .domain_id = run.domain});
+  auto teleop_out = trainer.writer(topics::kTeleop, "r1");
+  ASSERT_TRUE(teleop_out.wait_for_reader(60000ms)) << read_file(run.dir + "/launch.log");
+  std::uint32_t seq = 0;
+  const auto command = [&] {  // a person's command: tick 0, the robot takes the newest
+    msg::TeleopCommand c;
+    c.robot_id("r1");
+    c.sequence_number(++seq);
+    c.tick(0);
+    c.stamp(
+        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count());
+    c.training(true);
+    c.behavior("get_object");
+    c.forward(0.5f);
+    teleop_out.write(c);
+  };
+  for (int i = 0; i < 6; ++i) {
+    command();
+    std::this_thread::sleep_for(50ms);
+  }
+  auto samples = trainer.reader(topics::kTrainingSample, "r1");
+  std::vector<std::uint64_t> received;
+  const auto deadline = std::chrono::steady_clock::now() + 30s;
+  while (received.size() < 20 && std::chrono::steady_clock::now() < deadline) {
+    command();
+    samples->take([&](const msg::TrainingSample& s) { received.push_back(s.sequence_number()); });
+    std::this_thread::sleep_for(50ms);
+  }
+  sim->signal(SIGINT);
+  EXPECT_TRUE(sim->wait_for(10s));
+  ASSERT_GE(received.size(), 20u) << read_file(run.dir + "/launch.log");
+  EXPECT_EQ(received.front(), 1u) << "the robot's samples before the recorder matched were lost";
+  for (std::size_t i = 1; i < received.size(); ++i) {
+    ASSERT_EQ(received[i], received[i - 1] + 1) << "a sample was lost after #" << received[i - 1];
+  }
 }
 
 }  // namespace

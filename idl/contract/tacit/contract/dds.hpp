@@ -21,6 +21,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -88,6 +89,16 @@ class Writer {
     return writer_ && writer_->get_publication_matched_status(st) == ReturnCode::RETCODE_OK
                ? st.current_count
                : 0;
+  }
+  // Waits until a reader has matched, at most `timeout` (a start-up wait: a sample written
+  // before a reader matches a volatile writer never reaches it); false if none has.
+  bool wait_for_reader(std::chrono::milliseconds timeout) const {
+    const auto until = std::chrono::steady_clock::now() + timeout;
+    while (matched() == 0) {
+      if (std::chrono::steady_clock::now() >= until) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return true;
   }
 
  private:
