@@ -10,6 +10,7 @@
 
 #include "launch_run.hpp"
 #include "process.hpp"
+#include "stand_in_agent.hpp"
 #include "tacit/contract/dds.hpp"
 
 namespace tacit::testing {
@@ -99,10 +100,8 @@ TEST(Launch, InvalidSamplesAreRejectedCountedAndNeverActedOn) {
 TEST(Launch, AnOutOfRangeLockstepAnswerStandsTheRobotAndTheRunGoesOn) {
   LaunchRun run;
   contract::Participant agent({.name = "test_r1", .domain_id = run.domain});
-  auto sensing = agent.reader(topics::kSensing, "r1");
+  StandInAgent r1(agent, "r1");
   auto truth = agent.reader(topics::kSimTruth);
-  auto cmd_out = agent.writer(topics::kCommand, "r1");
-  auto status_out = agent.writer(topics::kAgentStatus, "r1");
   ChildProcess sim({build_dir() + "/bin/tacit-sim", "--scenario",
                     deploy_dir() + "/scenarios/eval_get_object.yaml", "--episodes", "1", "--seed",
                     "1", "--log-level", "info"},
@@ -112,19 +111,7 @@ TEST(Launch, AnOutOfRangeLockstepAnswerStandsTheRobotAndTheRunGoesOn) {
   double moved = 0;
   const auto deadline = std::chrono::steady_clock::now() + 60s;
   while (ticks < 40 && sim.running() && std::chrono::steady_clock::now() < deadline) {
-    sensing->take([&](const msg::RobotSensing& s) {
-      msg::MotionCommand c;
-      c.robot_id("r1");
-      c.tick(s.tick());
-      c.stamp(s.stamp());
-      c.forward(1.5f);
-      cmd_out.write(c);
-      msg::AgentStatus st;
-      st.robot_id("r1");
-      st.tick(s.tick());
-      st.stamp(s.stamp());
-      status_out.write(st);
-    });
+    r1.answer(1.5f);
     truth->take([&](const msg::SimTruth& t) {
       if (t.episode() == msg::WARM_UP_EPISODE) return;
       for (const auto& r : t.robots()) {

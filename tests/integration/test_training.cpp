@@ -13,6 +13,7 @@
 
 #include "domain.hpp"
 #include "process.hpp"
+#include "stand_in_agent.hpp"
 #include "tacit/contract/dds.hpp"
 #include "tacit/training/training_log.hpp"
 
@@ -187,9 +188,7 @@ TEST(Training, APlayingDemonstratorDrivesAnEvalsEpisodesAndNeverEndsThem) {
 TEST(Training, ADemonstratorWhoseRobotNeverListensSaysSoAndExitsNonZero) {
   TrainingRun run;
   contract::Participant robot({.name = "test_r1", .domain_id = run.domain});
-  auto sensing = robot.reader(topics::kSensing, "r1");
-  auto cmd_out = robot.writer(topics::kCommand, "r1");
-  auto status_out = robot.writer(topics::kAgentStatus, "r1");
+  StandInAgent r1(robot, "r1");
   ChildProcess sim({build_dir() + "/bin/tacit-sim", "--scenario",
                     deploy_dir() + "/scenarios/train_get_object.yaml", "--log-level", "warn"},
                    run.env(), run.dir + "/sim.log");
@@ -198,18 +197,7 @@ TEST(Training, ADemonstratorWhoseRobotNeverListensSaysSoAndExitsNonZero) {
   std::optional<int> code;
   const auto deadline = std::chrono::steady_clock::now() + 40s;
   while (!code && std::chrono::steady_clock::now() < deadline) {
-    sensing->take([&](const msg::RobotSensing& s) {
-      msg::MotionCommand c;
-      c.robot_id("r1");
-      c.tick(s.tick());
-      c.stamp(s.stamp());
-      cmd_out.write(c);
-      msg::AgentStatus st;
-      st.robot_id("r1");
-      st.tick(s.tick());
-      st.stamp(s.stamp());
-      status_out.write(st);
-    });
+    r1.answer();
     if (!teleop->running()) code = teleop->wait_for(0ms);
     std::this_thread::sleep_for(1ms);
   }
