@@ -76,6 +76,13 @@ robots:
     config: agents/stopped.yaml
     start: {x: [0.0, 0.5], y: [0.6, 0.65], theta_deg: [-180, 180]}
     noise: {velocity_fraction: 0.05, odometry_fraction: 0.05, range_fraction: 0.05, bearing_deg: 2, detection_probability: 0.9, speed_scale: 1.0, turn_bias_deg_per_m: 0}
+# The judge (tacit-eval's ParallelJudge): R1 ends parallel when, on the last frame (R2's goal),
+# its centre is 0.6 +- 0.15 m from R2's (Euclidean; 0.6 m is move in parallel's trained
+# distance, the paper gives no number). Read laterally (|dy| in the band) it would be stricter:
+# 0.435 against 0.877 (seeds 1-4, 100 ep, on 352952c). Of those runs' 49 misses, 25 pass R3
+# and end 0.39-0.45 m from R2, 20 never pass it; misses are 7 % with R3 at x < 0.3, 27 % at
+# x >= 0.4: R1 passes R3 on R2's side, ~0.29 m from R2 and 0.2-0.3 m behind it, and R2 scores
+# ~1 s later; no faster than R2 and strafing at 0.15 m/s, R1 cannot get back out in time.
 evaluate:
   parallel:
     - {robot: r1, reference: r2, distance_m: 0.6, tolerance_m: 0.15}
