@@ -18,7 +18,11 @@
 # the robot does not stop for that opponent nor steer round it (avoid object, avoid collision's
 # contest_ball_m) but walks on into the ball: a defender holding the ball otherwise stands with
 # it until the timeout, the attacker stopped in front of it (10 of 30 failures of 100 episodes,
-# seed 1, ended so).
+# seed 1, ended so). It walks into that opponent only while the opponent stands behind its ball
+# as the robot sees it (bearings within contest_cone_rad 0.6 rad), or while walking on carries
+# the ball into the goal mouth; otherwise it slides past the opponent's body to the ball. With
+# true poses the attackers otherwise pushed a defender holding the ball beside its goal into
+# the end wall until the timeout (19 / 25 of 200 probe episodes, seeds 1 / 2).
 # Holding the ball within 0.6 m of the enemy goal, the robot does not step aside for the
 # defender (avoid object) but pushes on to the goal: stepping aside there, avoid object, avoid
 # collision and go sideline took turns in front of a keeper standing in the goal mouth.
@@ -41,4 +45,4 @@ layers:
       - {behavior: get_ball, when: "not has_ball and (closest_to_ball or not ball_known)"}
       - {behavior: sideline, when: "has_ball"}
       - {behavior: get_goal, when: "has_ball and goal_within(1.0)", weight: 10}
-avoid_collision: {enabled: true, ball_cone_rad: 1.3, wall_clearance_m: 0.05, wall_back: 0.3, wall_pass: true, contest_ball_m: 0.3}
+avoid_collision: {enabled: true, ball_cone_rad: 1.3, wall_clearance_m: 0.05, wall_back: 0.3, wall_pass: true, contest_ball_m: 0.3, contest_cone_rad: 0.6}

@@ -426,6 +426,36 @@ TEST_F(ArbiterTest, ClosestToTheBallAtAnOpponentTheRobotContestsItWithAContestRa
       0, 0, 0);
 }
 
+TEST_F(ArbiterTest, ContestingTheRobotGoesRoundAnOpponentBesideItsBallUnlessThatScores) {
+  // `toward` walks straight on; the ball 0.22 m ahead-left, an opponent at it (within 0.3 m).
+  // Behind its ball as the robot sees it, the opponent is walked into; beside it (bearings
+  // 0.84 rad apart, over contest_cone_rad 0.6), it is slid past as any robot in the way, so
+  // the robot goes round its body to the ball. From these spots the line through the ball
+  // meets the goal line (x = 1) at y = 0.5, beside the mouth.
+  const auto layout = [](Vec2 opponent) {
+    return WorldBuilder().ball({0.2, 0.1}).opponent(opponent).build();
+  };
+  const auto contesting = make("  - parallel: [{behavior: get_ball}]\n",
+                               "avoid_collision: {enabled: true, contest_ball_m: 0.3}\n");
+  const auto coned = make("  - parallel: [{behavior: get_ball}]\n",
+                          "avoid_collision: {enabled: true, contest_ball_m: 0.3, "
+                          "contest_cone_rad: 0.6}\n");
+  const Vec2 behind{0.26, 0.13}, beside{0.25, -0.1};
+  expect_command(contesting->decide(layout(behind)), 1, 0, 0);
+  expect_command(contesting->decide(layout(beside)), 1, 0, 0);  // without the cone: into it
+  expect_command(coned->decide(layout(behind)), 1, 0, 0);
+  const Decision slid = coned->decide(layout(beside));
+  EXPECT_LT(slid.forward, 0.5);  // no longer walking into the opponent ...
+  EXPECT_GT(slid.strafe, 0.2);   // ... but sideways, away from it
+  ASSERT_EQ(slid.activation_count, 1u);
+  EXPECT_EQ(slid.activations[0].name, "avoid_collision");
+  // The same layout nearer the goal, where walking on carries the ball into the mouth: the
+  // opponent beside its ball (0.66 rad apart) is walked into.
+  const Decision pushed =
+      coned->decide(WorldBuilder({0.5, 0, 0}).ball({0.7, 0}).opponent({0.72, -0.17}).build());
+  expect_command(pushed, 1, 0, 0);
+}
+
 TEST_F(ArbiterTest, HoldingTheBallAvoidCollisionWatchesTheBallConeForADefenderAtTheSide) {
   // `toward` walks straight on; the defender 0.3 m away at 80 deg left, about to pin the holder
   // against the sideline, is outside the 0.8 rad cone but inside a 1.6 rad holder's cone.

@@ -11,7 +11,7 @@ AvoidCollisionParams AvoidCollisionParams::from_config(const ConfigNode& node) {
   node.expect_only({"enabled", "trigger_distance_m", "cone_rad", "ball_reach_m", "ball_cone_rad",
                     "pass_aligned_rad", "pass_max_behind_m", "pass_lane_m", "turn_gain",
                     "commit_to_pass", "wall_clearance_m", "wall_cone_rad", "wall_back", "wall_pass",
-                    "contest_ball_m"});
+                    "contest_ball_m", "contest_cone_rad"});
   AvoidCollisionParams p;
   p.enabled = node.get_or<bool>("enabled", p.enabled);
   p.trigger_distance_m = node.number_or("trigger_distance_m", p.trigger_distance_m, 0.0, 2.0);
@@ -28,6 +28,7 @@ AvoidCollisionParams AvoidCollisionParams::from_config(const ConfigNode& node) {
   p.wall_back = node.number_or("wall_back", p.wall_back, 0.0, 1.0);
   p.wall_pass = node.get_or<bool>("wall_pass", p.wall_pass);
   p.contest_ball_m = node.number_or("contest_ball_m", p.contest_ball_m, 0.0, 1.0);
+  p.contest_cone_rad = node.number_or("contest_cone_rad", p.contest_cone_rad, 0.0, kPi);
   return p;
 }
 
@@ -55,6 +56,17 @@ bool wall_ahead(const world_model::WorldModel& world, const AvoidCollisionParams
   const bool beside_mouth = std::abs(ball.y) > 0.5 * f.goal_width_m - kBallRadiusM;
   return beside_mouth && f.half_length() - std::abs(ball.x) < reach &&
          faces({std::copysign(1.0, ball.x), 0.0});
+}
+
+// Does the line from the robot through `ball` cross the enemy goal line inside the mouth (so
+// walking into the ball and whoever holds it carries it into the goal)?
+bool pushes_into_goal(const world_model::WorldModel& world, Vec2 ball) {
+  const Vec2 me = world.self_pose().position();
+  const Vec2 goal = world.field().enemy_goal(world.team());
+  const Vec2 d = ball - me;
+  if (!(d.x * (goal.x - me.x) > 0)) return false;  // walking away from the goal line
+  const double t = (goal.x - me.x) / d.x;
+  return std::abs(me.y + t * d.y - goal.y) < 0.5 * world.field().goal_width_m;
 }
 
 }  // namespace
@@ -133,7 +145,12 @@ std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
   const bool contest = params.contest_ball_m > 0 && !holding && world.ball() &&
                        !world.teammate_has_ball() && world.closest_to_ball();
   for (const auto& o : world.opponents()) {
-    if (contest && (o.position - world.ball()->position).norm() < params.contest_ball_m) continue;
+    if (contest && (o.position - world.ball()->position).norm() < params.contest_ball_m) {
+      const Vec2 ball = world.ball()->position;
+      const double apart =
+          std::abs(wrap_angle(polar_from(me, o.position).bearing - polar_from(me, ball).bearing));
+      if (apart < params.contest_cone_rad || pushes_into_goal(world, ball)) continue;
+    }
     check(o.position, opponent_trigger, opponent_cone);
   }
   if (!imminent) return std::nullopt;

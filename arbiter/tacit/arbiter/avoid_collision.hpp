@@ -54,6 +54,12 @@ struct AvoidCollisionParams {
   // not a robot to stop for but the one to take the ball from (it holds it, or is about to):
   // the robot walks on into the ball. 0 (the default): every opponent is stopped for.
   double contest_ball_m = 0.0;
+  // Contesting, an opponent is walked into only while it stands behind its ball as the robot
+  // sees it (bearings within this much), or while the line from the robot through the ball
+  // meets the enemy goal line inside the mouth (walking on carries ball and holder into the
+  // goal). Otherwise it is slid past as any robot in the way, so the robot goes round its body
+  // to the ball instead of pressing it into a wall. Pi (the default): always walked into.
+  double contest_cone_rad = kPi;
   static AvoidCollisionParams from_config(const ConfigNode& node);
 };
 
