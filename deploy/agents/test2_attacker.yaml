@@ -22,7 +22,10 @@
 # as the robot sees it (bearings within contest_cone_rad 0.6 rad), or while walking on carries
 # the ball into the goal mouth; otherwise it slides past the opponent's body to the ball. With
 # true poses the attackers otherwise pushed a defender holding the ball beside its goal into
-# the end wall until the timeout (19 / 25 of 200 probe episodes, seeds 1 / 2).
+# the end wall until the timeout (19 / 25 of 200 probe episodes, seeds 1 / 2); with the cone the
+# true-pose probe scores 0.78 / 0.79 instead of 0.725 / 0.705. With the attackers' own filter the
+# eval is unchanged (200 ep, s1 / s2: detections 0.760 / 0.820 vs 0.750 / 0.810, camera 0.725 / 0.835
+# vs 0.735 / 0.795).
 # Holding the ball within 0.6 m of the enemy goal, the robot does not step aside for the
 # defender (avoid object) but pushes on to the goal: stepping aside there, avoid object, avoid
 # collision and go sideline took turns in front of a keeper standing in the goal mouth.
