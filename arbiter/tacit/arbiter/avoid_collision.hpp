@@ -52,6 +52,13 @@ struct AvoidCollisionParams {
   double wall_back = 0.6;
   bool wall_pass = true;  // false: at a wall, only back off (passes only for robots in the way)
   // (The ball contest, contest_ball_m, is an arbiter-level setting: see ball_contest.hpp.)
+  // Contesting the ball (see ball_contest.hpp), an opponent at it is walked into only while it
+  // stands behind its ball as the robot sees it (bearings within this much), or while the line
+  // from the robot through the ball meets the enemy goal line inside the mouth (walking on
+  // carries ball and holder into the goal). Otherwise it is slid past as any robot in the way,
+  // so the robot goes round its body to the ball instead of pressing it into a wall. Pi (the
+  // default): always walked into.
+  double contest_cone_rad = kPi;
   static AvoidCollisionParams from_config(const ConfigNode& node);
 };
 
