@@ -307,6 +307,50 @@ TEST(Detector, ANearRobotIsNeverTakenForAFarOne) {
   EXPECT_GT(reported, scenes / 2);  // most of them are seen at all
 }
 
+// At the goal's corners and in front of its mouth, with a keeper standing in the mouth (as
+// test 2's defender does) or not: every goal or post reported is where it is. The goal's blob
+// ends where the keeper's body hides the rest of it, or, seen from beside the goal, where its
+// side wall hides the far side's foot; neither end is a post, yet the goal's centre was put
+// between it and the near post (0.2-0.5 m off; the robot then believed itself in the mouth).
+TEST(Detector, AGoalPartlyHiddenIsNotPlacedByTheEndOfWhatIsSeen) {
+  Rig rig;
+  int reported = 0, wrong = 0, scenes = 0, wrong_keeper = 0;
+  for (double x : {0.55, 0.7, 0.8, 0.88}) {
+    for (double y : {-0.6, -0.45, -0.32, -0.15, 0.0, 0.15, 0.32, 0.45, 0.6}) {
+      for (double off : {-0.45, -0.25, 0.0, 0.25, 0.45}) {  // the goal's centre off the view's
+        for (int keeper = 0; keeper < 4; ++keeper) {
+          const double pan = 0.5 * off;
+          const Vec2 goal{rig.field.half_length(), 0.0};
+          const Pose2 pose{x, y, wrap_angle((goal - Vec2{x, y}).angle() + off - pan)};
+          std::vector<camera::SceneRobot> others;
+          if (keeper > 0) {
+            const double ky = (keeper - 2) * 0.1;
+            others.push_back({{0.95, ky, kPi}, Team::kYellow});
+          }
+          const Detections d = rig.look(pose, pan, std::nullopt, others, 0.0, ++scenes);
+          for (const auto& o : d.landmarks) {
+            const Landmark& lm = rig.field.landmarks[static_cast<std::size_t>(o.landmark_id)];
+            if (lm.top_colour != "yellow" || lm.bottom_colour != "yellow") continue;
+            ++reported;
+            const Polar truth = polar_from(pose, lm.position);
+            const bool ok =
+                std::abs(wrap_angle(o.bearing_rad - truth.bearing)) <= kBearingTolerance_rad &&
+                std::abs(o.range_m - truth.range) <= kRangeTolerance * truth.range;
+            wrong += !ok;
+            wrong_keeper += !ok && keeper > 0;
+            EXPECT_TRUE(ok) << lm.name << " from " << x << "," << y << " off " << off
+                            << (keeper ? " keeper" : "") << ": range " << o.range_m << " bearing "
+                            << o.bearing_rad << ", truth " << truth.range << " " << truth.bearing;
+          }
+        }
+      }
+    }
+  }
+  std::printf("goal or post sightings %d, wrong %d (%d with a keeper)\n", reported, wrong,
+              wrong_keeper);
+  EXPECT_GT(reported, scenes / 4);  // the goal is seen at all
+}
+
 TEST(Detector, IgnoresImagesOfTheWrongSize) {
   Rig rig;
   Detections d;

@@ -533,8 +533,14 @@ bool Detector::find_whole_goal(const Landmark& lm, const cv::Rect& box, const in
     }
   }
   if (!any_dip) {
-    const int far_end = (a1 - box.x > box.x + box.width - 1 - b1) ? box.x : box.x + box.width - 1;
-    if (far_end < a1 - 2 || far_end > b1 + 2) consider(far_end);
+    const bool left = a1 - box.x > box.x + box.width - 1 - b1;
+    const int far_end = left ? box.x : box.x + box.width - 1;
+    // The blob also ends where something hides the rest of the goal (the keeper's body, or,
+    // seen from beside the goal, its own side wall over the far side's foot): only a post's
+    // edge, with the wall running on beyond it, is the other end of the goal.
+    if ((far_end < a1 - 2 || far_end > b1 + 2) && post_edge_at(bottom, far_end, left ? -1 : 1)) {
+      consider(far_end);
+    }
   }
   if (!second) return false;
   const Vec2 centre = 0.5 * (*first + *second);
@@ -544,6 +550,31 @@ bool Detector::find_whole_goal(const Landmark& lm, const cv::Rect& box, const in
   out.landmarks.push_back({lm.id, r, bearing});
   out.sightings.push_back({Sighting::Kind::kLandmark, lm.id, Team::kBlue, box, bearing, r});
   return true;
+}
+
+bool Detector::post_edge_at(const int* bottom, int u, int dir) const {
+  const int foot = bottom[u];
+  const int rows = labels_.rows, cols = labels_.cols;
+  if (white_ < 0 || foot < 0 || foot + 1 >= rows) return false;
+  const std::uint8_t goal_label = labels_.at<std::uint8_t>(foot, u);
+  if (!floor_[labels_.at<std::uint8_t>(foot + 1, u)]) return false;
+  const auto g = camera_.ground_point(u + 0.5, foot + 1);
+  if (!g) return false;
+  const double h = camera_.height_m, wall = field_.wall_height_m;
+  const auto top = camera_.project({g->x, g->y, 0.7 * wall - h});
+  const auto low = camera_.project({g->x, g->y, 0.3 * wall - h});
+  if (!top || !low) return false;
+  const int v0 = std::max(0, static_cast<int>(std::floor(top->y)));
+  const int v1 = std::min(foot, static_cast<int>(std::ceil(low->y)));
+  if (v1 < v0) return false;
+  constexpr int kBeyond_px = 4;  // columns beyond the edge that must show the wall
+  if (u + dir * kBeyond_px < 0 || u + dir * kBeyond_px >= cols) return false;
+  int post = 0;
+  for (int v = v0; v <= v1; ++v) post += labels_.at<std::uint8_t>(v, u) == goal_label;
+  const int n = v1 - v0 + 1;
+  const int white = count_white(std::min(u + dir, u + dir * kBeyond_px),
+                                std::max(u + dir, u + dir * kBeyond_px), v0, v1);
+  return post >= 0.6 * n && white >= 0.5 * kBeyond_px * n;
 }
 
 // A post's columns: around u, as low as it, no wider than a post at `range_m`.

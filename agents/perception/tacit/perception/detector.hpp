@@ -103,6 +103,10 @@ class Detector {
   // A post's columns [a, b]: around u, as low as it, no wider than a post at `range_m`.
   void post_plateau(const cv::Rect& box, const int* bottom, int u, double range_m, int& a,
                     int& b) const;
+  // Whether column u, a goal blob's end (`dir` points outwards), is a post's outer edge: its
+  // foot on the carpet, the goal's colour above it (30-70 % of a post's height at the range
+  // that foot gives) and the white wall beyond it.
+  bool post_edge_at(const int* bottom, int u, int dir) const;
   // The widest run of `blob` in row v.
   int run_width(const Blob& blob, int v) const;
   // How many of the pixels in columns [u0, u1] and rows [v0, v1] (clipped) are white.
