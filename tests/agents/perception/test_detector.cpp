@@ -351,6 +351,55 @@ TEST(Detector, AGoalPartlyHiddenIsNotPlacedByTheEndOfWhatIsSeen) {
   EXPECT_GT(reported, scenes / 4);  // the goal is seen at all
 }
 
+// Pinned beside a goal post, outside the mouth (where test 2's ball holders end up), the post
+// is closer than the nearest carpet in view: its foot is below the image. Such a post was
+// never seen at all, so the robot went on for seconds without a landmark in view. Now it is
+// found where it is (its range from its width) whenever it joins its goal in the image. Not
+// yet when the goal's floor parts it from the rest of the goal (the closest poses here): then
+// it is a blob of its own, and the goal is its largest blob.
+TEST(Detector, APostWhoseFootIsBelowTheImageIsFound) {
+  Rig rig;
+  int scenes = 0, found = 0, wrong = 0;
+  for (double side : {-1.0, 1.0}) {
+    const Landmark* post = nullptr;
+    for (const Landmark& lm : rig.field.landmarks) {
+      if (is_post(lm) && lm.position.x > 0 && lm.position.y * side > 0) post = &lm;
+    }
+    ASSERT_NE(post, nullptr);
+    for (double d : {0.16, 0.19, 0.22}) {
+      for (double phi : {200.0, 215.0, 230.0}) {
+        const double a = phi * kDeg;
+        const Vec2 at = post->position + d * Vec2{std::cos(a), side * -std::sin(a)};
+        for (double off : {-0.3, 0.0, 0.3}) {
+          for (bool keeper : {false, true}) {
+            const double pan = 0.8 * off;
+            const Pose2 pose{at.x, at.y, wrap_angle((post->position - at).angle() + off - pan)};
+            std::vector<camera::SceneRobot> others;
+            if (keeper) others.push_back({{0.95, 0.0, kPi}, Team::kYellow});
+            const Detections det = rig.look(pose, pan, std::nullopt, others, 0.0, ++scenes);
+            bool seen = false;
+            for (const auto& o : det.landmarks) {
+              const Landmark& lm = rig.field.landmarks[static_cast<std::size_t>(o.landmark_id)];
+              const Polar truth = polar_from(pose, lm.position);
+              const bool ok =
+                  std::abs(wrap_angle(o.bearing_rad - truth.bearing)) <= kBearingTolerance_rad &&
+                  std::abs(o.range_m - truth.range) <= kRangeTolerance * truth.range;
+              wrong += !ok;
+              EXPECT_TRUE(ok) << lm.name << " from " << at.x << "," << at.y << " off " << off
+                              << ": range " << o.range_m << " bearing " << o.bearing_rad
+                              << ", truth " << truth.range << " " << truth.bearing;
+              seen = seen || lm.id == post->id;
+            }
+            found += seen;
+          }
+        }
+      }
+    }
+  }
+  std::printf("scenes %d, the near post found in %d, wrong sightings %d\n", scenes, found, wrong);
+  EXPECT_GE(found, 0.4 * scenes);  // 0 before
+}
+
 TEST(Detector, IgnoresImagesOfTheWrongSize) {
   Rig rig;
   Detections d;

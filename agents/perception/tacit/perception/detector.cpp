@@ -652,17 +652,25 @@ void Detector::find_posts(std::size_t goal_index, const cv::Rect& box, const int
         }
       }
       const int foot = bottom[foot_u];
-      if (foot + 1 >= rows || !floor_[labels_.at<std::uint8_t>(foot + 1, foot_u)]) continue;
-      const auto g = camera_.ground_point(foot_u + 0.5, foot + 1);
+      std::optional<Vec2> g;
+      if (foot + 1 < rows) {
+        if (!floor_[labels_.at<std::uint8_t>(foot + 1, foot_u)]) continue;
+        g = camera_.ground_point(foot_u + 0.5, foot + 1);
+      } else {
+        g = cut_post_foot(u, -dir, goal_label);  // close by, its foot below the image
+      }
       if (!g) continue;
       const double r = g->norm();
       if (!in_range(r) || r < 0.15 || r > params_.max_post_range_m) continue;
-      // The post's rows between 30 % and 70 % of its height.
-      const auto top = camera_.project({g->x, g->y, 0.7 * wall - h});
+      // The post's rows between 30 % and 70 % of its height (of a post cut by the image's
+      // bottom, those in view up to 90 %: close by, little more than its top is).
+      const bool cut = foot + 1 >= rows;
+      const auto top = camera_.project({g->x, g->y, (cut ? 0.9 : 0.7) * wall - h});
       const auto low = camera_.project({g->x, g->y, 0.3 * wall - h});
       if (!top || !low) continue;
-      const int v0 = static_cast<int>(std::floor(top->y)), v1 = static_cast<int>(std::ceil(low->y));
-      if (v0 < 0 || v1 >= foot || v1 < v0) continue;
+      const int v0 = static_cast<int>(std::floor(top->y));
+      const int v1 = std::min(rows - 1, static_cast<int>(std::ceil(low->y)));
+      if (v0 < 0 || v1 > foot || (!cut && v1 == foot) || v1 - v0 < (cut ? 3 : 0)) continue;
       const double width_px = camera_.fx() * 2 * Appearance::post_half_width_m / r;
       const int w = std::max(1, static_cast<int>(std::lround(width_px)));
       // Its outer edge in each of those rows (it leans: the camera looks down), near u.
@@ -706,6 +714,55 @@ void Detector::find_posts(std::size_t goal_index, const cv::Rect& box, const int
       break;  // the outermost edge of this kind
     }
   }
+}
+
+std::optional<Vec2> Detector::cut_post_foot(int u, int out, std::uint8_t goal_label) const {
+  const int rows = labels_.rows, cols = labels_.cols;
+  if (white_ < 0) return std::nullopt;
+  const auto white = static_cast<std::uint8_t>(white_ + 1);
+  // In the lowest rows: the wall beyond its outer edge, the goal's inside (not white) beyond
+  // its inner one; its width there gives the range.
+  constexpr int kRows = 12;
+  const int max_px = static_cast<int>(camera_.fx() * 2 * Appearance::post_half_width_m / 0.12);
+  int widths[kRows];
+  int n = 0;
+  double edge_sum = 0;
+  for (int v = rows - kRows; v < rows; ++v) {
+    const auto* row = labels_.ptr<std::uint8_t>(v);
+    int c = u + 3 * out;
+    if (c < 0 || c >= cols || row[c] != white) continue;
+    while (c - out >= 0 && c - out < cols && row[c - out] == white) c -= out;
+    const int a = c - out;  // the post's outer column
+    int b = a;
+    while (b - out >= 0 && b - out < cols && row[b - out] == goal_label) b -= out;
+    if (a < 0 || a >= cols || row[a] != goal_label) continue;
+    const int beyond = b - out;
+    if (beyond < 0 || beyond >= cols || row[beyond] == white) continue;
+    const int w = std::abs(b - a) + 1;
+    if (w > max_px) continue;
+    int k = n++;  // kept sorted
+    for (; k > 0 && widths[k - 1] > w; --k) widths[k] = widths[k - 1];
+    widths[k] = w;
+    edge_sum += out < 0 ? a : a + 1;  // the pixel boundary on the outer side
+  }
+  if (4 * n < 3 * kRows) return std::nullopt;
+  // Upright, it is as wide in each of those rows; a run that takes in the goal's side wall
+  // (its foot slants across the rows) is not.
+  if (widths[n - 1] - widths[0] > 2) return std::nullopt;
+  // The width gives the depth along the camera's axis (the post's lowest part in view is well
+  // below the eye: the range is less); the ray through those rows turns it into the range.
+  const double edge = edge_sum / n;
+  // (It faces the eye: off the image's centre it looks wider by 1 / cos of its angle there.)
+  const double centre = edge - 0.5 * out * widths[n / 2];
+  const double cos_off = camera_.fx() / std::hypot(camera_.fx(), centre - camera_.cx());
+  const double depth = camera_.fx() * 2 * Appearance::post_half_width_m / (widths[n / 2] * cos_off);
+  const Vec3 ray = camera_.ray(centre, rows - 0.5 * kRows);
+  const double r = depth * std::hypot(ray.x, ray.y);
+  // The foot must be below the image: nearer than the carpet the bottom row shows.
+  const auto bottom_row = camera_.ground_point(edge, rows);
+  if (!bottom_row || r > 1.15 * bottom_row->norm()) return std::nullopt;
+  const double az = camera_.azimuth(edge, rows - 0.5 * kRows);
+  return Vec2{r * std::cos(az), r * std::sin(az)};
 }
 
 void Detector::find_ball(double pan, Detections& out) {

@@ -107,6 +107,10 @@ class Detector {
   // foot on the carpet, the goal's colour above it (30-70 % of a post's height at the range
   // that foot gives) and the white wall beyond it.
   bool post_edge_at(const int* bottom, int u, int dir) const;
+  // Where a post stands whose foot is below the image (close by), head frame: its range from
+  // its width in the lowest rows, between the wall on its outer side and the goal's inside,
+  // near column u (`out` points outwards). Empty when that is not in view.
+  std::optional<Vec2> cut_post_foot(int u, int out, std::uint8_t goal_label) const;
   // The widest run of `blob` in row v.
   int run_width(const Blob& blob, int v) const;
   // How many of the pixels in columns [u0, u1] and rows [v0, v1] (clipped) are white.
