@@ -354,9 +354,8 @@ TEST(Detector, AGoalPartlyHiddenIsNotPlacedByTheEndOfWhatIsSeen) {
 // Pinned beside a goal post, outside the mouth (where test 2's ball holders end up), the post
 // is closer than the nearest carpet in view: its foot is below the image. Such a post was
 // never seen at all, so the robot went on for seconds without a landmark in view. Now it is
-// found where it is (its range from its width) whenever it joins its goal in the image. Not
-// yet when the goal's floor parts it from the rest of the goal (the closest poses here): then
-// it is a blob of its own, and the goal is its largest blob.
+// found where it is (its range from its width), also where the goal's floor parts it from the
+// rest of its goal in the image (a blob of its own).
 TEST(Detector, APostWhoseFootIsBelowTheImageIsFound) {
   Rig rig;
   int scenes = 0, found = 0, wrong = 0;
@@ -397,7 +396,7 @@ TEST(Detector, APostWhoseFootIsBelowTheImageIsFound) {
     }
   }
   std::printf("scenes %d, the near post found in %d, wrong sightings %d\n", scenes, found, wrong);
-  EXPECT_GE(found, 0.4 * scenes);  // 0 before
+  EXPECT_GE(found, 0.8 * scenes);  // 0 before; 56 of 108 with the post's own blob ignored
 }
 
 TEST(Detector, IgnoresImagesOfTheWrongSize) {

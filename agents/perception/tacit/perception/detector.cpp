@@ -478,6 +478,39 @@ void Detector::find_goals(double pan, Detections& out) {
           {Sighting::Kind::kLandmark, p.id, Team::kBlue, p.box, bearing, p.range_m});
     }
   }
+  // A post close by, its foot below the image, may stand apart from the rest of its goal in
+  // the image (the goal's floor between them): a blob of the goal's colour of its own that
+  // reaches the image's bottom. Only such a post is looked for in it.
+  for (std::size_t g = 0; g < field_.landmarks.size(); ++g) {
+    const Landmark& lm = field_.landmarks[g];
+    if (!is_goal(lm)) continue;
+    const int cls = table_.index_of(lm.top_colour);
+    for (Blob& b : blobs_) {
+      if (b.cls != cls || b.used || b.area < params_.min_goal_area_px ||
+          b.box.y + b.box.height != labels_.rows) {
+        continue;
+      }
+      b.used = true;
+      int* bottom = bottom_.data();
+      for (int u = b.box.x; u < b.box.x + b.box.width; ++u) bottom[u] = -1;
+      for (const Run& r : runs_) {
+        if (r.blob != b.label) continue;
+        for (int u = r.u0; u <= r.u1; ++u) bottom[u] = std::max(bottom[u], r.v);
+      }
+      PostSighting posts[2];
+      find_posts(g, b.box, bottom, posts);
+      for (const PostSighting& p : posts) {
+        if (p.id < 0 || p.box.y + p.box.height < labels_.rows) continue;  // its foot in view
+        bool known = false;
+        for (const auto& o : out.landmarks) known = known || o.landmark_id == p.id;
+        if (known) continue;
+        const double bearing = wrap_angle(p.azimuth_rad + pan);
+        out.landmarks.push_back({p.id, p.range_m, bearing});
+        out.sightings.push_back(
+            {Sighting::Kind::kLandmark, p.id, Team::kBlue, p.box, bearing, p.range_m});
+      }
+    }
+  }
 }
 
 // Both posts: the lowest columns (the posts stand in front of the goal's back), the second
