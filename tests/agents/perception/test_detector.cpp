@@ -307,6 +307,98 @@ TEST(Detector, ANearRobotIsNeverTakenForAFarOne) {
   EXPECT_GT(reported, scenes / 2);  // most of them are seen at all
 }
 
+// At the goal's corners and in front of its mouth, with a keeper standing in the mouth (as
+// test 2's defender does) or not: every goal or post reported is where it is. The goal's blob
+// ends where the keeper's body hides the rest of it, or, seen from beside the goal, where its
+// side wall hides the far side's foot; neither end is a post, yet the goal's centre was put
+// between it and the near post (0.2-0.5 m off; the robot then believed itself in the mouth).
+TEST(Detector, AGoalPartlyHiddenIsNotPlacedByTheEndOfWhatIsSeen) {
+  Rig rig;
+  int reported = 0, wrong = 0, scenes = 0, wrong_keeper = 0;
+  for (double x : {0.55, 0.7, 0.8, 0.88}) {
+    for (double y : {-0.6, -0.45, -0.32, -0.15, 0.0, 0.15, 0.32, 0.45, 0.6}) {
+      for (double off : {-0.45, -0.25, 0.0, 0.25, 0.45}) {  // the goal's centre off the view's
+        for (int keeper = 0; keeper < 4; ++keeper) {
+          const double pan = 0.5 * off;
+          const Vec2 goal{rig.field.half_length(), 0.0};
+          const Pose2 pose{x, y, wrap_angle((goal - Vec2{x, y}).angle() + off - pan)};
+          std::vector<camera::SceneRobot> others;
+          if (keeper > 0) {
+            const double ky = (keeper - 2) * 0.1;
+            others.push_back({{0.95, ky, kPi}, Team::kYellow});
+          }
+          const Detections d = rig.look(pose, pan, std::nullopt, others, 0.0, ++scenes);
+          for (const auto& o : d.landmarks) {
+            const Landmark& lm = rig.field.landmarks[static_cast<std::size_t>(o.landmark_id)];
+            if (lm.top_colour != "yellow" || lm.bottom_colour != "yellow") continue;
+            ++reported;
+            const Polar truth = polar_from(pose, lm.position);
+            const bool ok =
+                std::abs(wrap_angle(o.bearing_rad - truth.bearing)) <= kBearingTolerance_rad &&
+                std::abs(o.range_m - truth.range) <= kRangeTolerance * truth.range;
+            wrong += !ok;
+            wrong_keeper += !ok && keeper > 0;
+            EXPECT_TRUE(ok) << lm.name << " from " << x << "," << y << " off " << off
+                            << (keeper ? " keeper" : "") << ": range " << o.range_m << " bearing "
+                            << o.bearing_rad << ", truth " << truth.range << " " << truth.bearing;
+          }
+        }
+      }
+    }
+  }
+  std::printf("goal or post sightings %d, wrong %d (%d with a keeper)\n", reported, wrong,
+              wrong_keeper);
+  EXPECT_GT(reported, scenes / 4);  // the goal is seen at all
+}
+
+// Pinned beside a goal post, outside the mouth (where test 2's ball holders end up), the post
+// is closer than the nearest carpet in view: its foot is below the image. Such a post was
+// never seen at all, so the robot went on for seconds without a landmark in view. Now it is
+// found where it is (its range from its width), also where the goal's floor parts it from the
+// rest of its goal in the image (a blob of its own).
+TEST(Detector, APostWhoseFootIsBelowTheImageIsFound) {
+  Rig rig;
+  int scenes = 0, found = 0, wrong = 0;
+  for (double side : {-1.0, 1.0}) {
+    const Landmark* post = nullptr;
+    for (const Landmark& lm : rig.field.landmarks) {
+      if (is_post(lm) && lm.position.x > 0 && lm.position.y * side > 0) post = &lm;
+    }
+    ASSERT_NE(post, nullptr);
+    for (double d : {0.16, 0.19, 0.22}) {
+      for (double phi : {200.0, 215.0, 230.0}) {
+        const double a = phi * kDeg;
+        const Vec2 at = post->position + d * Vec2{std::cos(a), side * -std::sin(a)};
+        for (double off : {-0.3, 0.0, 0.3}) {
+          for (bool keeper : {false, true}) {
+            const double pan = 0.8 * off;
+            const Pose2 pose{at.x, at.y, wrap_angle((post->position - at).angle() + off - pan)};
+            std::vector<camera::SceneRobot> others;
+            if (keeper) others.push_back({{0.95, 0.0, kPi}, Team::kYellow});
+            const Detections det = rig.look(pose, pan, std::nullopt, others, 0.0, ++scenes);
+            bool seen = false;
+            for (const auto& o : det.landmarks) {
+              const Landmark& lm = rig.field.landmarks[static_cast<std::size_t>(o.landmark_id)];
+              const Polar truth = polar_from(pose, lm.position);
+              const bool ok =
+                  std::abs(wrap_angle(o.bearing_rad - truth.bearing)) <= kBearingTolerance_rad &&
+                  std::abs(o.range_m - truth.range) <= kRangeTolerance * truth.range;
+              wrong += !ok;
+              EXPECT_TRUE(ok) << lm.name << " from " << at.x << "," << at.y << " off " << off
+                              << ": range " << o.range_m << " bearing " << o.bearing_rad
+                              << ", truth " << truth.range << " " << truth.bearing;
+              seen = seen || lm.id == post->id;
+            }
+            found += seen;
+          }
+        }
+      }
+    }
+  }
+  std::printf("scenes %d, the near post found in %d, wrong sightings %d\n", scenes, found, wrong);
+  EXPECT_GE(found, 0.8 * scenes);  // 0 before; 56 of 108 with the post's own blob ignored
+}
+
 TEST(Detector, IgnoresImagesOfTheWrongSize) {
   Rig rig;
   Detections d;
