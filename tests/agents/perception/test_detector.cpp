@@ -399,6 +399,53 @@ TEST(Detector, APostWhoseFootIsBelowTheImageIsFound) {
   EXPECT_GE(found, 0.8 * scenes);  // 0 before; 56 of 108 with the post's own blob ignored
 }
 
+// Closer still (0.10-0.15 m, in front of the post or just outside the mouth), the post is
+// wholly below the image; what shows is the goal's back over the end wall, its corner beside
+// the side wall's white outer face, its foot on the goal's floor. That corner was taken for
+// the post with its foot in view: reported at the back's range (0.27 m for a post 0.12 m
+// away; 4.5 % of test 2's sightings of that post from the corners). A post's foot is only as
+// wide as a post at its range; the back's runs on along the goal.
+TEST(Detector, TheGoalsBackCornerIsNotTakenForAPostBelowTheImage) {
+  Rig rig;
+  int scenes = 0, reported = 0, wrong = 0;
+  for (double side : {-1.0, 1.0}) {
+    const Landmark* post = nullptr;
+    for (const Landmark& lm : rig.field.landmarks) {
+      if (is_post(lm) && lm.position.x > 0 && lm.position.y * side > 0) post = &lm;
+    }
+    ASSERT_NE(post, nullptr);
+    for (double d : {0.10, 0.12, 0.14}) {
+      for (double phi : {175.0, 185.0, 195.0}) {
+        const double a = phi * kDeg;
+        const Vec2 at = post->position + d * Vec2{std::cos(a), side * -std::sin(a)};
+        for (double off : {-0.3, 0.0, 0.3}) {
+          for (bool keeper : {false, true}) {
+            const double pan = 0.8 * off;
+            const Pose2 pose{at.x, at.y, wrap_angle((post->position - at).angle() + off - pan)};
+            std::vector<camera::SceneRobot> others;
+            if (keeper) others.push_back({{0.95, 0.0, kPi}, Team::kYellow});
+            const Detections det = rig.look(pose, pan, std::nullopt, others, 0.0, ++scenes);
+            for (const auto& o : det.landmarks) {
+              const Landmark& lm = rig.field.landmarks[static_cast<std::size_t>(o.landmark_id)];
+              const Polar truth = polar_from(pose, lm.position);
+              const bool ok =
+                  std::abs(wrap_angle(o.bearing_rad - truth.bearing)) <= kBearingTolerance_rad &&
+                  std::abs(o.range_m - truth.range) <= kRangeTolerance * truth.range;
+              ++reported;
+              wrong += !ok;
+              EXPECT_TRUE(ok) << lm.name << " from " << at.x << "," << at.y << " off " << off
+                              << ": range " << o.range_m << " bearing " << o.bearing_rad
+                              << ", truth " << truth.range << " " << truth.bearing;
+            }
+          }
+        }
+      }
+    }
+  }
+  std::printf("scenes %d, sightings %d, wrong %d\n", scenes, reported, wrong);
+  EXPECT_EQ(wrong, 0);  // 32 of 32 before
+}
+
 TEST(Detector, IgnoresImagesOfTheWrongSize) {
   Rig rig;
   Detections d;

@@ -659,6 +659,7 @@ void Detector::find_posts(std::size_t goal_index, const cv::Rect& box, const int
   const int cols = labels_.cols, rows = labels_.rows;
   const double h = camera_.height_m, wall = field_.wall_height_m;
   const auto goal_label = static_cast<std::uint8_t>(table_.index_of(goal.top_colour) + 1);
+  const int green_label = table_.index_of("green") + 1;  // 0: none
   auto goal_share = [&](int u, int v0, int v1) {
     int n = 0;
     for (int v = v0; v <= v1; ++v) n += labels_.at<std::uint8_t>(v, u) == goal_label;
@@ -735,6 +736,27 @@ void Detector::find_posts(std::size_t goal_index, const cv::Rect& box, const int
       double post_share = 0;
       for (int k = 0; k < w; ++k) post_share += goal_share(e + dir * k, v0, v1) / w;
       if (post_share < 0.6 || white_out < 0.5 * n || white_in > 0.2 * n) continue;
+      // The wall beyond the outer side runs on along the goal line, as high as the post: the
+      // carpet showing within a post's width (at the range the foot gives) out in most of
+      // those rows is beyond a side wall's outer face seen edge-on, a narrow strip. That is
+      // the goal's back corner seen over the end wall, the post wholly below the image (close
+      // by): the range would be the back's, twice the post's.
+      if (green_label > 0 && !cut) {
+        const int span = std::max(4, w);
+        int on_carpet = 0;
+        for (int v = v0; v <= v1; ++v) {
+          const auto* row = labels_.ptr<std::uint8_t>(v);
+          for (int k = 1; k <= 1 + span; ++k) {
+            const int c = e - dir * k;
+            if (c < 0 || c >= cols) break;
+            if (row[c] == green_label) {
+              ++on_carpet;
+              break;
+            }
+          }
+        }
+        if (2 * on_carpet > v1 - v0 + 1) continue;
+      }
       const double half = std::atan2(Appearance::post_half_width_m, r);
       const double azimuth = camera_.azimuth(edge, 0.5 * (v0 + v1 + 1)) - dir * half;
       // From the field, +y is to the left of the goal at +x, to the right of the goal at -x.
