@@ -305,12 +305,21 @@ int run(const std::string& robot, Team team, const std::string& config_path,
   std::uint64_t training_seq = 0;
   // Training samples are reliable but volatile: one written before the recorder's reader has
   // matched never reaches it. A trainer's recorder comes with its commands (tacit-teleop makes
-  // its reader first) but may match a little after them, so when training starts with no
-  // recorder matched the robot waits for one, this long; samples written with none matched
-  // are counted.
-  constexpr auto kMaxWaitForRecorder = std::chrono::seconds(2);
+  // its reader first) but may match a little after them, so while no recorder is matched the
+  // samples are held (the robot keeps driving: the control loop never waits for a recorder),
+  // for at most this long after training starts, and written in order once one matches.
+  // Samples written with none matched after that are counted.
+  constexpr auto kMaxHoldForRecorder = std::chrono::seconds(2);
+  std::vector<msg::TrainingSample> held_samples;
+  Clock::time_point training_since{};
   bool was_training = false;
+  bool warned_no_recorder = false;
   std::uint64_t training_unrecorded = 0;
+  const auto write_held_samples = [&] {
+    if (training_out.matched() == 0) training_unrecorded += held_samples.size();
+    for (const auto& held : held_samples) training_out.write(held);
+    held_samples.clear();
+  };
   // A teammate not heard from (pose or status) for the pose liveliness lease (the lease every
   // pose writer offers, pose_writer in the XML profiles) while this robot plays on is gone: its
   // process died or its link is down. It leaves the world model at once and comes back with its
@@ -623,17 +632,23 @@ int run(const std::string& robot, Team team, const std::string& config_path,
       }
       last_status = status;
       stepped_at = Clock::now();
-      if (training && !was_training && training_out.matched() == 0 &&
-          !training_out.wait_for_reader(kMaxWaitForRecorder)) {
-        spdlog::warn("agent {}: training, but no recorder (a reader of {}) matched after {} s",
-                     robot, contract::topic_name(topics::kTrainingSample, robot),
-                     kMaxWaitForRecorder.count());
-      }
+      if (training && !was_training) training_since = Clock::now();
       was_training = training;
       if (training) {
-        if (training_out.matched() == 0) ++training_unrecorded;
-        training_out.write(
+        held_samples.push_back(
             training_sample(core, s, label, trainer->behavior().to_string(), ++training_seq));
+        const bool holding_on = Clock::now() - training_since < kMaxHoldForRecorder;
+        if (training_out.matched() > 0 || !holding_on) {
+          if (training_out.matched() == 0 && !warned_no_recorder) {
+            spdlog::warn("agent {}: training, but no recorder (a reader of {}) matched after {} s",
+                         robot, contract::topic_name(topics::kTrainingSample, robot),
+                         kMaxHoldForRecorder.count());
+            warned_no_recorder = true;
+          }
+          write_held_samples();
+        }
+      } else if (!held_samples.empty()) {
+        write_held_samples();  // training ended before a recorder matched
       }
       pending.pop_front();  // s is gone from here
     }
@@ -648,6 +663,7 @@ int run(const std::string& robot, Team team, const std::string& config_path,
     spdlog::info("agent {}: {} poses left out (TACIT_TEST_DROP_POSE_EVERY={})", robot,
                  poses_left_out, drop_pose_every);
   }
+  training_unrecorded += held_samples.size();
   if (training_unrecorded > 0) {
     spdlog::warn("agent {}: {} of {} training samples sent with no recorder matched (lost)", robot,
                  training_unrecorded, training_seq);
