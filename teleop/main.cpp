@@ -154,7 +154,8 @@ msg::TeleopCommand teleop_command(const std::string& robot, const std::string& b
 struct Options {
   std::string robot, behavior, source = "demonstrator", log_path;
   std::string device = "/dev/input/js0", joystick_config;
-  double duration_s = 420;  // sim seconds of teleoperation (the paper: 5-10 minutes)
+  double duration_s = 420;     // sim seconds of teleoperation (the paper: 5-10 minutes)
+  double wait_for_sim_s = 60;  // demonstrator: wall seconds for the sim's first episode
   std::uint64_t seed = 1;
   bool play = false;  // demonstrator: drive in someone else's episodes, never reset or stop the sim
   // demonstrator: what it acts on: the sim's truth, or the robot's own belief (its pose
@@ -302,6 +303,10 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
   constexpr auto kMaxWaitForBelief = std::chrono::seconds(10);
   constexpr auto kMaxWaitForRobot = std::chrono::seconds(5);
   bool robot_unheard = false;  // no reader of the robot's teleop topic within kMaxWaitForRobot
+  // No episode's truth within --wait-for-sim-s: no sim on this domain, or one that never left
+  // its warm-up (it waits there for the scenario's agents).
+  const auto started_at = Clock::now();
+  bool sim_heard = false, episode_heard = false, sim_unheard = false;
   const auto answer = [&](const msg::SimTruth& t) {
     bool found = false;
     teleop::TruthSnapshot snap = snapshot(t, o.robot, team, found);
@@ -377,14 +382,16 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
     teleop_out.write(teleop_command(o.robot, o.behavior, ++seq, t.tick(), t.stamp(), true,
                                     c.forward, c.strafe, c.turn, c.action));
   };
-  while (!contract::shutdown_requested() && !finished && !robot_unheard) {
+  while (!contract::shutdown_requested() && !finished && !robot_unheard && !sim_unheard) {
     waiter.wait(std::chrono::milliseconds(100));
     samples->take(record);
     game->take([&](const msg::GameState& g) {
       if (g.phase() == msg::PHASE_FINISHED) finished = true;
     });
     truth->take([&](const msg::SimTruth& t) {
+      sim_heard = true;
       if (t.episode() == msg::WARM_UP_EPISODE || shutdown_sent) return;
+      episode_heard = true;
       if (waiting && waiting->episode() == t.episode()) {
         spdlog::warn("demonstrator: truth of tick {} replaced unanswered", waiting->tick());
       }
@@ -412,6 +419,10 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
       }
     }
     if (shutdown_sent && Clock::now() - shutdown_at > std::chrono::seconds(5)) break;
+    if (!episode_heard &&
+        Clock::now() - started_at > std::chrono::duration<double>(o.wait_for_sim_s)) {
+      sim_unheard = true;
+    }
   }
   samples->take(record);
   recorder.sync();
@@ -419,6 +430,17 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
              recorder.gaps(), recorder.failed(), trained_s, o.log_path);
   if (demo.runs() > 0 || demo.rejected_starts() > 0) {
     fmt::print("runs={} starts_turned_down={}\n", demo.runs(), demo.rejected_starts());
+  }
+  if (sim_unheard) {
+    std::fflush(stdout);
+    fmt::print(
+        stderr,
+        "tacit-teleop: no episode on {} within {:g} s ({}); is tacit-sim running, with "
+        "robot {}'s agent, on this DDS domain?\n",
+        contract::topic_name(topics::kSimTruth, o.robot), o.wait_for_sim_s,
+        sim_heard ? "only the sim's warm-up: it waits for its agents" : "nothing heard on it",
+        o.robot);
+    return 1;
   }
   if (robot_unheard) {
     std::fflush(stdout);
@@ -448,6 +470,10 @@ int main(int argc, char** argv) {
   app.add_option("--duration-s", o.duration_s, "demonstrator: sim seconds of training")
       ->check(CLI::Range(1.0, 36000.0));
   app.add_option("--seed", o.seed, "demonstrator: seed of its noise and of the run starts");
+  app.add_option("--wait-for-sim-s", o.wait_for_sim_s,
+                 "demonstrator: give up (exit 1) if no episode has started after this many "
+                 "seconds")
+      ->check(CLI::Range(0.1, 3600.0));
   app.add_flag("--play", o.play,
                "demonstrator: play in the episodes another tool runs (e.g. tacit-eval, to measure "
                "the trainer itself), never resetting or stopping the sim; ends when the sim has "

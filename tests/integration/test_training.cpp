@@ -211,6 +211,43 @@ TEST(Training, ADemonstratorWhoseRobotNeverListensSaysSoAndExitsNonZero) {
       << log;
 }
 
+// A demonstrator with no sim, or with a sim that never leaves its warm-up (no agent for the
+// robot, so the lockstep sim waits for it), used to wait silently for ever. It now gives up
+// after --wait-for-sim-s with one line saying what it waited for.
+TEST(Training, ADemonstratorWithNoEpisodeToPlaySaysSoAndExitsNonZero) {
+  TrainingRun run;
+  const auto exit_code = [&](ChildProcess& teleop) -> std::optional<int> {
+    const auto deadline = std::chrono::steady_clock::now() + 30s;
+    while (teleop.running() && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(10ms);
+    }
+    if (teleop.running()) return std::nullopt;
+    return teleop.wait_for(0ms);
+  };
+  const std::string waited = "no episode on " + contract::topic_name(topics::kSimTruth, "r1");
+  {
+    auto teleop = run.teleop(
+        {"--behavior", "get_object", "--log", run.dir + "/a.csv", "--wait-for-sim-s", "2"});
+    const auto code = exit_code(*teleop);
+    const std::string log = read_file(run.dir + "/teleop.log");
+    ASSERT_TRUE(code) << "the trainer went on waiting with no sim\n" << log;
+    EXPECT_EQ(*code, 1) << log;
+    EXPECT_NE(log.find(waited + " within 2 s (nothing heard on it)"), std::string::npos) << log;
+  }
+  ChildProcess sim({build_dir() + "/bin/tacit-sim", "--scenario",
+                    deploy_dir() + "/scenarios/train_get_object.yaml", "--log-level", "warn"},
+                   run.env(), run.dir + "/sim.log");
+  auto teleop = run.teleop(
+      {"--behavior", "get_object", "--log", run.dir + "/b.csv", "--wait-for-sim-s", "4"});
+  const auto code = exit_code(*teleop);
+  sim.signal(SIGINT);
+  EXPECT_TRUE(sim.wait_for(10s));
+  const std::string log = read_file(run.dir + "/teleop.log");
+  ASSERT_TRUE(code) << "the trainer went on waiting for a sim with no agent\n" << log;
+  EXPECT_EQ(*code, 1) << log;
+  EXPECT_NE(log.find(waited + " within 4 s"), std::string::npos) << log;
+}
+
 // Training samples are reliable and volatile: one the robot sent before the recorder's reader
 // matched was lost, and nobody counted it (the recorder counts gaps after its first sample).
 // The robot now waits for a recorder when training starts. Here the test is a trainer whose
