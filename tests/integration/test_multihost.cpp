@@ -374,10 +374,27 @@ TEST(LossyLinks, StaleCommandsStopTheRobotAndFreshOnesMoveItAgain) {
   auto moved = [](const Seen& a, const Seen& b) {
     return std::hypot(b.x - a.x, b.y - a.y) > 1e-4 || std::abs(b.theta - a.theta) > 1e-4;
   };
-  // Play until r1 has moved for a while.
-  ASSERT_TRUE(poll_until(30s, [&] {
+  // r1's pace: its median step per tick in the second before `until` (test 2 crowds the ball,
+  // so a stopped robot still gets pushed: "still" is moving less than a third of its pace).
+  auto step = [](const Seen& a, const Seen& b) {
+    return std::hypot(b.x - a.x, b.y - a.y) + 0.1 * std::abs(wrap_angle(b.theta - a.theta));
+  };
+  auto pace_before = [&](Clock::time_point until) -> std::optional<double> {
+    std::vector<double> pace;
+    for (std::size_t i = 1; i < r1.size(); ++i) {
+      if (r1[i].at > until - 1s && r1[i].at <= until) pace.push_back(step(r1[i - 1], r1[i]));
+    }
+    if (pace.size() < 5) return std::nullopt;
+    std::nth_element(pace.begin(), pace.begin() + pace.size() / 2, pace.end());
+    return pace[pace.size() / 2];
+  };
+  // Play until r1 has walked for the last second (it may stand a while in the game: stopped
+  // for a robot in its way, or waiting for the ball), then freeze its agent.
+  ASSERT_TRUE(poll_until(60s, [&] {
     pump();
-    return cmds > 30 && r1.size() > 30 && moved(r1[r1.size() - 2], r1.back());
+    if (cmds <= 30 || r1.size() <= 30 || !moved(r1[r1.size() - 2], r1.back())) return false;
+    const auto pace = pace_before(Clock::now());
+    return pace && *pace > 0.003;
   })) << run.logs();
   agents["r1"]->signal(SIGSTOP);
   const auto frozen_at = Clock::now();
@@ -386,18 +403,9 @@ TEST(LossyLinks, StaleCommandsStopTheRobotAndFreshOnesMoveItAgain) {
     return false;
   });
   // r1 stood still from the end of the last period it walked in before its first still one.
-  // Test 2 crowds the ball, so a stopped robot still gets pushed: "still" is moving less than
-  // a third of its walking pace (per tick, in the second before the freeze).
-  auto step = [](const Seen& a, const Seen& b) {
-    return std::hypot(b.x - a.x, b.y - a.y) + 0.1 * std::abs(wrap_angle(b.theta - a.theta));
-  };
-  std::vector<double> pace;
-  for (std::size_t i = 1; i < r1.size(); ++i) {
-    if (r1[i].at > frozen_at - 1s && r1[i].at <= frozen_at) pace.push_back(step(r1[i - 1], r1[i]));
-  }
-  ASSERT_GE(pace.size(), 5u);
-  std::nth_element(pace.begin(), pace.begin() + pace.size() / 2, pace.end());
-  const double walk = pace[pace.size() / 2];
+  const auto pace = pace_before(frozen_at);
+  ASSERT_TRUE(pace);
+  const double walk = *pace;
   ASSERT_GT(walk, 0.003) << "r1 was not walking when its agent was frozen";
   auto walks = [&](const Seen& a, const Seen& b) { return step(a, b) > walk / 3; };
   ASSERT_GT(last_cmd, frozen_at - 1s);
