@@ -351,6 +351,54 @@ TEST(Detector, AGoalPartlyHiddenIsNotPlacedByTheEndOfWhatIsSeen) {
   EXPECT_GT(reported, scenes / 4);  // the goal is seen at all
 }
 
+// Scenes near each post of the yellow goal (x > 0): the robot `d` m from the post at angle
+// `phi` (deg) about it, looking at it with its head panned by `off` (and the body by the rest),
+// with or without a keeper in the mouth. `look(det, post, pose, at, off)` sees each scene's
+// detections; each sighting is checked against the truth, and `scenes`/`reported`/`wrong`
+// count them.
+struct NearPostSweep {
+  int scenes = 0, reported = 0, wrong = 0;
+  template <typename Look>
+  void run(Rig& rig, std::initializer_list<double> distances, std::initializer_list<double> angles,
+           Look look) {
+    for (double side : {-1.0, 1.0}) {
+      const Landmark* post = nullptr;
+      for (const Landmark& lm : rig.field.landmarks) {
+        if (is_post(lm) && lm.position.x > 0 && lm.position.y * side > 0) post = &lm;
+      }
+      ASSERT_NE(post, nullptr);
+      for (double d : distances) {
+        for (double phi : angles) {
+          const double a = phi * kDeg;
+          const Vec2 at = post->position + d * Vec2{std::cos(a), side * -std::sin(a)};
+          for (double off : {-0.3, 0.0, 0.3}) {
+            for (bool keeper : {false, true}) {
+              const double pan = 0.8 * off;
+              const Pose2 pose{at.x, at.y, wrap_angle((post->position - at).angle() + off - pan)};
+              std::vector<camera::SceneRobot> others;
+              if (keeper) others.push_back({{0.95, 0.0, kPi}, Team::kYellow});
+              const Detections det = rig.look(pose, pan, std::nullopt, others, 0.0, ++scenes);
+              for (const auto& o : det.landmarks) {
+                const Landmark& lm = rig.field.landmarks[static_cast<std::size_t>(o.landmark_id)];
+                const Polar truth = polar_from(pose, lm.position);
+                const bool ok =
+                    std::abs(wrap_angle(o.bearing_rad - truth.bearing)) <= kBearingTolerance_rad &&
+                    std::abs(o.range_m - truth.range) <= kRangeTolerance * truth.range;
+                ++reported;
+                wrong += !ok;
+                EXPECT_TRUE(ok) << lm.name << " from " << at.x << "," << at.y << " off " << off
+                                << ": range " << o.range_m << " bearing " << o.bearing_rad
+                                << ", truth " << truth.range << " " << truth.bearing;
+              }
+              look(det, *post);
+            }
+          }
+        }
+      }
+    }
+  }
+};
+
 // Pinned beside a goal post, outside the mouth (where test 2's ball holders end up), the post
 // is closer than the nearest carpet in view: its foot is below the image. Such a post was
 // never seen at all, so the robot went on for seconds without a landmark in view. Now it is
@@ -358,45 +406,17 @@ TEST(Detector, AGoalPartlyHiddenIsNotPlacedByTheEndOfWhatIsSeen) {
 // rest of its goal in the image (a blob of its own).
 TEST(Detector, APostWhoseFootIsBelowTheImageIsFound) {
   Rig rig;
-  int scenes = 0, found = 0, wrong = 0;
-  for (double side : {-1.0, 1.0}) {
-    const Landmark* post = nullptr;
-    for (const Landmark& lm : rig.field.landmarks) {
-      if (is_post(lm) && lm.position.x > 0 && lm.position.y * side > 0) post = &lm;
-    }
-    ASSERT_NE(post, nullptr);
-    for (double d : {0.16, 0.19, 0.22}) {
-      for (double phi : {200.0, 215.0, 230.0}) {
-        const double a = phi * kDeg;
-        const Vec2 at = post->position + d * Vec2{std::cos(a), side * -std::sin(a)};
-        for (double off : {-0.3, 0.0, 0.3}) {
-          for (bool keeper : {false, true}) {
-            const double pan = 0.8 * off;
-            const Pose2 pose{at.x, at.y, wrap_angle((post->position - at).angle() + off - pan)};
-            std::vector<camera::SceneRobot> others;
-            if (keeper) others.push_back({{0.95, 0.0, kPi}, Team::kYellow});
-            const Detections det = rig.look(pose, pan, std::nullopt, others, 0.0, ++scenes);
-            bool seen = false;
-            for (const auto& o : det.landmarks) {
-              const Landmark& lm = rig.field.landmarks[static_cast<std::size_t>(o.landmark_id)];
-              const Polar truth = polar_from(pose, lm.position);
-              const bool ok =
-                  std::abs(wrap_angle(o.bearing_rad - truth.bearing)) <= kBearingTolerance_rad &&
-                  std::abs(o.range_m - truth.range) <= kRangeTolerance * truth.range;
-              wrong += !ok;
-              EXPECT_TRUE(ok) << lm.name << " from " << at.x << "," << at.y << " off " << off
-                              << ": range " << o.range_m << " bearing " << o.bearing_rad
-                              << ", truth " << truth.range << " " << truth.bearing;
-              seen = seen || lm.id == post->id;
-            }
-            found += seen;
-          }
-        }
-      }
-    }
-  }
-  std::printf("scenes %d, the near post found in %d, wrong sightings %d\n", scenes, found, wrong);
-  EXPECT_GE(found, 0.8 * scenes);  // 0 before; 56 of 108 with the post's own blob ignored
+  NearPostSweep sweep;
+  int found = 0;
+  sweep.run(rig, {0.16, 0.19, 0.22}, {200.0, 215.0, 230.0},
+            [&](const Detections& det, const Landmark& post) {
+              bool seen = false;
+              for (const auto& o : det.landmarks) seen = seen || o.landmark_id == post.id;
+              found += seen;
+            });
+  std::printf("scenes %d, the near post found in %d, wrong sightings %d\n", sweep.scenes, found,
+              sweep.wrong);
+  EXPECT_GE(found, 0.8 * sweep.scenes);  // 0 before; 56 of 108 with the post's own blob ignored
 }
 
 // Closer still (0.10-0.15 m, in front of the post or just outside the mouth), the post is
@@ -407,43 +427,11 @@ TEST(Detector, APostWhoseFootIsBelowTheImageIsFound) {
 // wide as a post at its range; the back's runs on along the goal.
 TEST(Detector, TheGoalsBackCornerIsNotTakenForAPostBelowTheImage) {
   Rig rig;
-  int scenes = 0, reported = 0, wrong = 0;
-  for (double side : {-1.0, 1.0}) {
-    const Landmark* post = nullptr;
-    for (const Landmark& lm : rig.field.landmarks) {
-      if (is_post(lm) && lm.position.x > 0 && lm.position.y * side > 0) post = &lm;
-    }
-    ASSERT_NE(post, nullptr);
-    for (double d : {0.10, 0.12, 0.14}) {
-      for (double phi : {175.0, 185.0, 195.0}) {
-        const double a = phi * kDeg;
-        const Vec2 at = post->position + d * Vec2{std::cos(a), side * -std::sin(a)};
-        for (double off : {-0.3, 0.0, 0.3}) {
-          for (bool keeper : {false, true}) {
-            const double pan = 0.8 * off;
-            const Pose2 pose{at.x, at.y, wrap_angle((post->position - at).angle() + off - pan)};
-            std::vector<camera::SceneRobot> others;
-            if (keeper) others.push_back({{0.95, 0.0, kPi}, Team::kYellow});
-            const Detections det = rig.look(pose, pan, std::nullopt, others, 0.0, ++scenes);
-            for (const auto& o : det.landmarks) {
-              const Landmark& lm = rig.field.landmarks[static_cast<std::size_t>(o.landmark_id)];
-              const Polar truth = polar_from(pose, lm.position);
-              const bool ok =
-                  std::abs(wrap_angle(o.bearing_rad - truth.bearing)) <= kBearingTolerance_rad &&
-                  std::abs(o.range_m - truth.range) <= kRangeTolerance * truth.range;
-              ++reported;
-              wrong += !ok;
-              EXPECT_TRUE(ok) << lm.name << " from " << at.x << "," << at.y << " off " << off
-                              << ": range " << o.range_m << " bearing " << o.bearing_rad
-                              << ", truth " << truth.range << " " << truth.bearing;
-            }
-          }
-        }
-      }
-    }
-  }
-  std::printf("scenes %d, sightings %d, wrong %d\n", scenes, reported, wrong);
-  EXPECT_EQ(wrong, 0);  // 32 of 32 before
+  NearPostSweep sweep;
+  sweep.run(rig, {0.10, 0.12, 0.14}, {175.0, 185.0, 195.0},
+            [](const Detections&, const Landmark&) {});
+  std::printf("scenes %d, sightings %d, wrong %d\n", sweep.scenes, sweep.reported, sweep.wrong);
+  EXPECT_EQ(sweep.wrong, 0);  // 32 of 32 before
 }
 
 TEST(Detector, IgnoresImagesOfTheWrongSize) {
