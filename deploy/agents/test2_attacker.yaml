@@ -33,6 +33,13 @@
 # Holding the ball against a wall (wall_pass), the robot passes to its teammate if it can
 # before backing off: a holder pinned at the post beside a keeper otherwise backs off and
 # walks back into the post.
+# Holding the ball and walking on with an opponent pressing on it (in the ball cone, nearer
+# than contest_ball_m to the held ball) for blocked_pass_s (8 s) without a break, the holder
+# takes the collision as imminent whatever the range between the centres: it turns to its
+# teammate, backing off, and passes (committed). The paper's holder blocked by R3 passes to R1;
+# a keeper standing sideways in the mouth with its nose on the ball is 0.35 m from the
+# holder's centre, past the 0.32 m trigger, and with true poses held the holder on the post
+# until the timeout (31 / 29 of 200 probe episodes, seeds 1 / 2).
 # (avoid_collision's ball_reach_m, 0 here, makes a ball holder look further ahead: against a
 # defender that goes for the ball 0.35 m helps, against this one it costs goals; see README.)
 controller: arbiter
@@ -49,5 +56,5 @@ layers:
       - {behavior: get_ball, when: "not has_ball and (closest_to_ball or not ball_known)"}
       - {behavior: sideline, when: "has_ball"}
       - {behavior: get_goal, when: "has_ball and goal_within(1.0)", weight: 10}
-avoid_collision: {enabled: true, ball_cone_rad: 1.3, wall_clearance_m: 0.05, wall_back: 0.3, wall_pass: true, contest_cone_rad: 0.6}
+avoid_collision: {enabled: true, ball_cone_rad: 1.3, wall_clearance_m: 0.05, wall_back: 0.3, wall_pass: true, contest_cone_rad: 0.6, blocked_pass_s: 8}
 contest_ball_m: 0.3

@@ -22,10 +22,14 @@ namespace tacit::arbiter::test {
 
 using tacit::testing::allocation_count;  // tests/common/allocation_counter.cpp
 
-// Builds a world model for robot r1 of the blue team (attacking +x) at time 10 s.
+// Builds a world model for robot r1 of the blue team (attacking +x) at time 10 s (or at()).
 class WorldBuilder {
  public:
   explicit WorldBuilder(Pose2 self = {0, 0, 0}) : self_(self) {}
+  WorldBuilder& at(double now_s) {
+    now_s_ = now_s;
+    return *this;
+  }
   WorldBuilder& holding_ball() {
     holding_ = true;
     return *this;
@@ -39,19 +43,22 @@ class WorldBuilder {
     return *this;
   }
   WorldBuilder& teammate(const std::string& id, Pose2 pose, bool has_ball = false) {
-    teammates_.push_back(world_model::Teammate{id, pose, 0.01, has_ball, kNow});
+    teammates_.push_back(world_model::Teammate{id, pose, 0.01, has_ball, 0.0});  // stamped at build
     return *this;
   }
   world_model::WorldModel build() const {
     world_model::WorldModel w("r1", Team::kBlue, FieldModel::standard(), {});
-    for (const auto& t : teammates_) w.update_teammate(t, std::nullopt);
-    w.update_self(kNow, self_, 0.01, holding_, sightings_);
-    w.expire(kNow);
+    for (auto t : teammates_) {
+      t.stamp_s = now_s_;
+      w.update_teammate(t, std::nullopt);
+    }
+    w.update_self(now_s_, self_, 0.01, holding_, sightings_);
+    w.expire(now_s_);
     return w;
   }
 
  private:
-  static constexpr double kNow = 10.0;
+  double now_s_ = 10.0;
   world_model::ObjectSighting sighting(Vec2 at, bool is_ball, Team team) const {
     const Polar p = polar_from(self_, at);
     return world_model::ObjectSighting{is_ball, team, p.bearing, p.range};

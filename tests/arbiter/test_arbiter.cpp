@@ -542,6 +542,71 @@ TEST_F(ArbiterTest, CommittedToAPassTheHolderTurnsOnUntilItPasses) {
   }
 }
 
+TEST_F(ArbiterTest, AHolderBlockedByAnOpponentAtItsBallPassesOnceBlockedForBlockedPassS) {
+  // The holder walks on (`toward`) into an opponent whose body presses on the held ball
+  // (0.19 m from the ball, in the ball cone) but whose centre is 0.34 m away, beyond the
+  // 0.32 m trigger: a defender standing sideways in the goal mouth. Pressed for less than
+  // blocked_pass_s (6 s) it pushes on; pressed for 6 s without a break it turns to its
+  // teammate (backing off at wall_back) and passes once facing it, committed though the
+  // opponent leaves the cone. A break in the contact starts the wait again.
+  const Vec2 presser{0.30, -0.16};
+  const Pose2 mate{0.0, 0.8, 0};
+  const auto holder = [&](double now, Pose2 self = {0, 0, 0}, bool pressed = true) {
+    WorldBuilder b(self);
+    b.at(now).holding_ball().ball(self.position() + Vec2{0.19, 0}).teammate("r2", mate);
+    if (pressed) b.opponent(presser);
+    return b.build();
+  };
+  const std::string collision =
+      "avoid_collision: {enabled: true, ball_cone_rad: 1.3, wall_back: 0.3, blocked_pass_s: 6}\n"
+      "contest_ball_m: 0.3\n";
+  const auto arbiter = make("  - parallel: [{behavior: get_ball}]\n", collision);
+  expect_command(arbiter->decide(holder(10.0)), 1, 0, 0);
+  expect_command(arbiter->decide(holder(15.9)), 1, 0, 0);  // 5.9 s: pushes on
+  const Decision turning = arbiter->decide(holder(16.0));
+  expect_command(turning, -0.3, 0, 1);  // the teammate 90 degrees left: full turn
+  EXPECT_EQ(turning.action, Action::kNone);
+  ASSERT_EQ(turning.activation_count, 1u);
+  EXPECT_EQ(turning.activations[0].name, "avoid_collision");
+  EXPECT_EQ(turning.activations[0].bound_object, "blocked");
+  EXPECT_EQ(arbiter->decide(holder(16.5, {0, 0, 0.8}, false)).turn, 1.0);  // committed
+  const Decision pass = arbiter->decide(holder(17.0, {0, 0, 1.5}, false));
+  EXPECT_EQ(pass.action, Action::kPass);
+  // Passed: the ball gone, it walks on; holding again, pressed, it waits the 6 s again.
+  expect_command(arbiter->decide(WorldBuilder().at(17.5).ball({0.5, 0}).build()), 1, 0, 0);
+  expect_command(arbiter->decide(holder(18.0)), 1, 0, 0);
+  expect_command(arbiter->decide(holder(23.9)), 1, 0, 0);
+  EXPECT_EQ(arbiter->decide(holder(24.0)).forward, -0.3);
+
+  // A break in the contact (the opponent gone at 13 s) starts the wait again.
+  const auto broken = make("  - parallel: [{behavior: get_ball}]\n", collision);
+  expect_command(broken->decide(holder(10.0)), 1, 0, 0);
+  expect_command(broken->decide(holder(13.0, {0, 0, 0}, false)), 1, 0, 0);
+  expect_command(broken->decide(holder(16.0)), 1, 0, 0);
+  expect_command(broken->decide(holder(21.9)), 1, 0, 0);
+  EXPECT_EQ(broken->decide(holder(22.0)).forward, -0.3);
+
+  // The same opponent 0.31 m from the ball is not pressing on it; without blocked_pass_s the
+  // holder never passes for an opponent beyond the trigger.
+  const auto far = make("  - parallel: [{behavior: get_ball}]\n", collision);
+  const auto away = [&](double now) {
+    return WorldBuilder()
+        .at(now)
+        .holding_ball()
+        .ball({0.19, 0})
+        .teammate("r2", mate)
+        .opponent({0.30, -0.29})
+        .build();
+  };
+  expect_command(far->decide(away(10.0)), 1, 0, 0);
+  expect_command(far->decide(away(30.0)), 1, 0, 0);
+  const auto off = make("  - parallel: [{behavior: get_ball}]\n",
+                        "avoid_collision: {enabled: true, ball_cone_rad: 1.3}\n"
+                        "contest_ball_m: 0.3\n");
+  expect_command(off->decide(holder(10.0)), 1, 0, 0);
+  expect_command(off->decide(holder(30.0)), 1, 0, 0);
+}
+
 TEST_F(ArbiterTest, HoldingTheBallTheHolderPassesBackNoFurtherThanPassMaxBehind) {
   // An opponent 0.25 m ahead; the teammate 0.5 m behind (towards the own goal) and to the left.
   const auto world = [](double mate_x) {

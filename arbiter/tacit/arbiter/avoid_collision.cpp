@@ -16,7 +16,7 @@ AvoidCollisionParams AvoidCollisionParams::from_config(const ConfigNode& node) {
   node.expect_only({"enabled", "trigger_distance_m", "cone_rad", "ball_reach_m", "ball_cone_rad",
                     "pass_aligned_rad", "pass_max_behind_m", "pass_lane_m", "turn_gain",
                     "commit_to_pass", "wall_clearance_m", "wall_cone_rad", "wall_back", "wall_pass",
-                    "contest_cone_rad"});
+                    "contest_cone_rad", "blocked_pass_s"});
   AvoidCollisionParams p;
   p.enabled = node.get_or<bool>("enabled", p.enabled);
   p.trigger_distance_m = node.number_or("trigger_distance_m", p.trigger_distance_m, 0.0, 2.0);
@@ -33,6 +33,7 @@ AvoidCollisionParams AvoidCollisionParams::from_config(const ConfigNode& node) {
   p.wall_back = node.number_or("wall_back", p.wall_back, 0.0, 1.0);
   p.wall_pass = node.get_or<bool>("wall_pass", p.wall_pass);
   p.contest_cone_rad = node.number_or("contest_cone_rad", p.contest_cone_rad, 0.0, kPi);
+  p.blocked_pass_s = node.number_or("blocked_pass_s", p.blocked_pass_s, 0.0, 60.0);
   return p;
 }
 
@@ -71,6 +72,22 @@ bool pushes_into_goal(const world_model::WorldModel& world, Vec2 ball) {
   if (!(d.x * (goal.x - me.x) > 0)) return false;  // walking away from the goal line
   const double t = (goal.x - me.x) / d.x;
   return std::abs(me.y + t * d.y - goal.y) < 0.5 * world.field().goal_width_m;
+}
+
+// Holding the ball and walking on (the proposal goes forward), is an opponent pressing on the
+// ball: in the motion's cone (ball_cone_rad) and nearer to the held ball than the contest
+// radius?
+bool pressed(const world_model::WorldModel& world, const Decision& proposed,
+             const AvoidCollisionParams& params, const BallContest& contest) {
+  if (!world.holding_ball() || !(contest.radius_m > 0) || !(proposed.forward > 0)) return false;
+  const Pose2& me = world.self_pose();
+  const Vec2 ball = me.position() + kHeldBallAheadM * Vec2{std::cos(me.theta), std::sin(me.theta)};
+  const double heading = std::atan2(proposed.strafe, proposed.forward);  // robot frame
+  for (const auto& o : world.opponents()) {
+    const double off = std::abs(wrap_angle(polar_from(me, o.position).bearing - heading));
+    if (off < params.ball_cone_rad && (o.position - ball).norm() < contest.radius_m) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -114,6 +131,28 @@ std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
     d.explain({"avoid_collision", "nearest_teammate", 1.0, -1, to_mate.range});
     return d;
   };
+  // Blocked for blocked_pass_s: pass, committed, backing off the opponent pressing on the ball.
+  if (state && params.blocked_pass_s > 0 && !state->passing_blocked) {
+    if (!mate || !pressed(world, proposed, params, contest)) {
+      state->blocked_since_s = -1.0;
+    } else if (state->blocked_since_s < 0) {
+      state->blocked_since_s = world.now_s();
+    } else if (world.now_s() - state->blocked_since_s >= params.blocked_pass_s) {
+      state->blocked_since_s = -1.0;
+      state->passing_blocked = true;
+    }
+  }
+  if (state && state->passing_blocked) {
+    if (mate) {
+      Decision d = turn_to_pass();
+      d.forward = -params.wall_back;
+      d.activations[0].bound_object = "blocked";
+      state->passing = false;
+      state->passing_blocked = d.action != Action::kPass;
+      return d;
+    }
+    state->passing_blocked = false;  // the ball (or the teammate) is gone
+  }
   if (state && state->passing) {
     if (mate) return turn_to_pass();  // committed: finish the pass
     state->passing = false;           // the ball (or the teammate) is gone

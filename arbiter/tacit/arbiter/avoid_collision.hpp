@@ -59,12 +59,23 @@ struct AvoidCollisionParams {
   // so the robot goes round its body to the ball instead of pressing it into a wall. Pi (the
   // default): always walked into.
   double contest_cone_rad = kPi;
+  // Holding the ball, the holder is blocked while it walks on with an opponent in its motion's
+  // cone (ball_cone_rad) nearer than contest_ball_m to the held ball: the two press the ball
+  // between them. Blocked for this long without a break, the collision is taken as imminent
+  // whatever the range between the centres (a defender standing sideways in the goal mouth is
+  // touching the ball 0.35 m from the holder's centre): the holder turns to its nearest
+  // teammate and passes, committed until it passes or loses the ball, backing off at wall_back
+  // while it turns. A shorter contact is pushed through. 0 (the default): never.
+  double blocked_pass_s = 0.0;
   static AvoidCollisionParams from_config(const ConfigNode& node);
 };
 
 // What avoid collision carries from one control period to the next (one per robot).
 struct AvoidCollisionState {
   bool passing = false;  // turning to pass (commit_to_pass)
+  // Since when the holder has been blocked (blocked_pass_s); negative: not blocked.
+  double blocked_since_s = -1.0;
+  bool passing_blocked = false;  // turning to pass because it was blocked
 };
 
 // The override for `proposed`, or nothing when no collision is imminent. An opponent the
