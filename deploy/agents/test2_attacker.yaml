@@ -39,7 +39,11 @@
 # teammate, backing off, and passes (committed). The paper's holder blocked by R3 passes to R1;
 # a keeper standing sideways in the mouth with its nose on the ball is 0.35 m from the
 # holder's centre, past the 0.32 m trigger, and with true poses held the holder on the post
-# until the timeout (31 / 29 of 200 probe episodes, seeds 1 / 2).
+# until the timeout (31 / 29 of 200 probe episodes, seeds 1 / 2). With true poses the probe
+# scores 0.90 / 0.83 / 0.88 / 0.84 (seeds 1-4) instead of 0.78 / 0.79 / 0.765 / 0.77. With the
+# attackers' own filter it never fires in the probe (the proposal there turns on and off the
+# opponent): DDS 200 ep, s1 / s2, detections 0.760 / 0.820 (unchanged), camera 0.785 / 0.830
+# (main 0.785 / 0.825): neutral.
 # (avoid_collision's ball_reach_m, 0 here, makes a ball holder look further ahead: against a
 # defender that goes for the ball 0.35 m helps, against this one it costs goals; see README.)
 controller: arbiter
