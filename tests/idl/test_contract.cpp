@@ -214,6 +214,40 @@ TEST_F(ContractTest, PoseCommandTeleopStatusRoundTrip) {
   EXPECT_EQ(*gcloud, pc);
 }
 
+// wait_for_reader wakes on the writer's publication-matched event: false while no reader
+// exists, true once one is made (here by another thread, after the wait began), at once when
+// one is already matched, and the sample written then reaches that reader.
+TEST_F(ContractTest, WaitForReaderReturnsWhenAReaderMatches) {
+  using namespace std::chrono_literals;
+  auto writer = a_.writer(topics::kTeleop, "r1");
+  EXPECT_FALSE(writer.wait_for_reader(300ms));
+  std::unique_ptr<Reader<msg::TeleopCommand>> reader;
+  std::thread late([&] {
+    std::this_thread::sleep_for(300ms);
+    reader = b_.reader(topics::kTeleop, "r1");
+  });
+  const bool matched = writer.wait_for_reader(30s);
+  late.join();
+  ASSERT_TRUE(matched);
+  EXPECT_GE(writer.matched(), 1);
+  EXPECT_TRUE(writer.wait_for_reader(0ms));
+
+  msg::TeleopCommand t;
+  t.robot_id("r1");
+  t.sequence_number(1);
+  ASSERT_TRUE(writer.write(t));
+  DataWaiter waiter;
+  waiter.attach(*reader);
+  std::optional<msg::TeleopCommand> got;
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (!got && std::chrono::steady_clock::now() < deadline) {
+    waiter.wait(100ms);
+    reader->take([&](const msg::TeleopCommand& m) { got = m; });
+  }
+  ASSERT_TRUE(got) << "the one sample written after the match did not arrive";
+  EXPECT_EQ(*got, t);
+}
+
 TEST_F(ContractTest, SimTopicsRoundTrip) {
   msg::SimTruth t;
   t.tick(3);

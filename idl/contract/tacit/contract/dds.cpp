@@ -255,10 +255,26 @@ dds::Topic* Participant::find_or_create_topic(const std::string& name, dds::Type
   return topic;
 }
 
-dds::DataWriter* Participant::make_writer(dds::Topic* topic, std::string_view profile,
-                                          const std::string& partition) {
+void PublicationMatches::on_publication_matched(dds::DataWriter* /*writer*/,
+                                                const dds::PublicationMatchedStatus& status) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    current_ = status.current_count;
+  }
+  changed_.notify_all();
+}
+
+bool PublicationMatches::wait_for_reader(std::chrono::milliseconds timeout) const {
+  std::unique_lock<std::mutex> lock(mutex_);
+  return changed_.wait_for(lock, timeout, [this] { return current_ > 0; });
+}
+
+std::pair<dds::DataWriter*, const PublicationMatches*> Participant::make_writer(
+    dds::Topic* topic, std::string_view profile, const std::string& partition) {
   dds::Publisher* publisher = publisher_in(partition);
-  dds::DataWriter* w = publisher->create_datawriter_with_profile(topic, std::string(profile));
+  auto matches = std::make_unique<PublicationMatches>();
+  dds::DataWriter* w = publisher->create_datawriter_with_profile(
+      topic, std::string(profile), matches.get(), dds::StatusMask::publication_matched());
   if (!w) {
     throw DdsError("cannot create a writer on " + topic->get_name() +
                    (partition.empty() ? "" : " in partition " + partition) + " with profile " +
@@ -273,7 +289,8 @@ dds::DataWriter* Participant::make_writer(dds::Topic* topic, std::string_view pr
   std::vector<std::string> partitions;
   if (!partition.empty()) partitions.push_back(partition);
   writer_partitions_.set(dds::InstanceHandle_t(w->guid()), std::move(partitions));
-  return w;
+  publication_matches_.push_back(std::move(matches));
+  return {w, publication_matches_.back().get()};
 }
 
 dds::DataReader* Participant::make_reader(dds::Topic* topic, std::string_view profile,

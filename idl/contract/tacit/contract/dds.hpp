@@ -5,11 +5,13 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -21,7 +23,6 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -65,13 +66,30 @@ class WriterPartitions {
   std::map<dds::InstanceHandle_t, std::vector<std::string>> partitions_;
 };
 
+// The readers matched to one writer, counted from its publication-matched events, so a wait
+// for a reader wakes the moment one matches. Given to the writer when it is made (it must see
+// every event) and kept by the participant for the writer's life.
+class PublicationMatches : public dds::DataWriterListener {
+ public:
+  void on_publication_matched(dds::DataWriter* writer,
+                              const dds::PublicationMatchedStatus& status) override;
+  // False if no reader has matched within `timeout`.
+  bool wait_for_reader(std::chrono::milliseconds timeout) const;
+
+ private:
+  mutable std::mutex mutex_;
+  mutable std::condition_variable changed_;
+  int current_ = 0;
+};
+
 template <typename Msg>
 class Writer {
   using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
 
  public:
   Writer() = default;
-  Writer(dds::DataWriter* writer) : writer_(writer) {}
+  Writer(dds::DataWriter* writer, const PublicationMatches* matches)
+      : writer_(writer), matches_(matches) {}
   bool write(const Msg& sample) { return writer_ && writer_->write(const_cast<Msg*>(&sample)); }
   dds::DataWriter* raw() const { return writer_; }
   explicit operator bool() const { return writer_ != nullptr; }
@@ -93,16 +111,12 @@ class Writer {
   // Waits until a reader has matched, at most `timeout` (a start-up wait: a sample written
   // before a reader matches a volatile writer never reaches it); false if none has.
   bool wait_for_reader(std::chrono::milliseconds timeout) const {
-    const auto until = std::chrono::steady_clock::now() + timeout;
-    while (matched() == 0) {
-      if (std::chrono::steady_clock::now() >= until) return false;
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    return true;
+    return matches_ && matches_->wait_for_reader(timeout);
   }
 
  private:
   dds::DataWriter* writer_ = nullptr;
+  const PublicationMatches* matches_ = nullptr;
 };
 
 template <typename Msg>
@@ -191,7 +205,9 @@ class Participant {
   template <typename Msg, typename PubSub>
   Writer<Msg> writer(const Topic<Msg, PubSub>& topic, std::string_view robot = {}) {
     const std::string partition = topic.robot_partition ? std::string(robot) : std::string();
-    return Writer<Msg>(make_writer(topic_for(topic, robot), topic.writer_profile, partition));
+    const auto [writer, matches] =
+        make_writer(topic_for(topic, robot), topic.writer_profile, partition);
+    return Writer<Msg>(writer, matches);
   }
   template <typename Msg, typename PubSub>
   std::unique_ptr<Reader<Msg>> reader(const Topic<Msg, PubSub>& topic,
@@ -228,8 +244,9 @@ class Participant {
     return find_or_create_topic(topic_name(topic, robot), dds::TypeSupport(new PubSub()));
   }
   dds::Topic* find_or_create_topic(const std::string& name, dds::TypeSupport type);
-  dds::DataWriter* make_writer(dds::Topic* topic, std::string_view profile,
-                               const std::string& partition);
+  std::pair<dds::DataWriter*, const PublicationMatches*> make_writer(dds::Topic* topic,
+                                                                     std::string_view profile,
+                                                                     const std::string& partition);
   dds::DataReader* make_reader(dds::Topic* topic, std::string_view profile, bool any_partition);
   dds::Publisher* publisher_in(const std::string& partition);
 
@@ -242,6 +259,7 @@ class Participant {
   dds::Subscriber* any_partition_subscriber_ = nullptr;  // readers of robot-partitioned topics
   std::map<std::string, dds::Publisher*> partition_publishers_;
   std::map<std::string, dds::Topic*> topics_;
+  std::vector<std::unique_ptr<PublicationMatches>> publication_matches_;  // one a writer
   int domain_id_ = 0;
   std::string profile_;
   bool secure_ = false;
