@@ -154,8 +154,9 @@ msg::TeleopCommand teleop_command(const std::string& robot, const std::string& b
 struct Options {
   std::string robot, behavior, source = "demonstrator", log_path;
   std::string device = "/dev/input/js0", joystick_config;
-  double duration_s = 420;     // sim seconds of teleoperation (the paper: 5-10 minutes)
-  double wait_for_sim_s = 60;  // demonstrator: wall seconds for the sim's first episode
+  double duration_s = 420;       // sim seconds of teleoperation (the paper: 5-10 minutes)
+  double wait_for_sim_s = 60;    // demonstrator: wall seconds for the sim's first episode
+  double wait_for_robot_s = 30;  // joystick, keyboard: wall seconds for the robot to listen
   std::uint64_t seed = 1;
   bool play = false;  // demonstrator: drive in someone else's episodes, never reset or stop the sim
   // demonstrator: what it acts on: the sim's truth, or the robot's own belief (its pose
@@ -174,6 +175,16 @@ training::TrainingLogHeader log_header(const Options& o, teleop::Behavior behavi
     std::filesystem::create_directories(dir);
   }
   return header;
+}
+
+// The one line a trainer whose robot's agent never listened exits with (after its report).
+int robot_unheard_exit(const std::string& robot, double waited_s, std::string_view since) {
+  std::fflush(stdout);
+  fmt::print(stderr,
+             "tacit-teleop: no reader of {} (robot {}'s agent) matched within {:g} s{}; is the "
+             "agent running on this DDS domain?\n",
+             contract::topic_name(topics::kTeleop, robot), robot, waited_s, since);
+  return 1;
 }
 
 // A person with a joystick or the keyboard, against the real-time sim (or a robot).
@@ -200,8 +211,37 @@ int run_human(const Options& o, teleop::Behavior behavior) {
   bool training = true;
   std::uint32_t seq = 0;
   const auto period = std::chrono::milliseconds(100);
-  auto next = Clock::now() + period;
+  const auto started = Clock::now();
+  auto next = started + period;
   int status = 0;
+  // Commands only reach the robot while its agent's reader is matched, so the person is told,
+  // one line each, when it has not listened after a moment, when it does, and when it stops
+  // (the agent died or left); one that never listens within --wait-for-robot-s is an exit 1.
+  constexpr auto kSayWaitingAfter = std::chrono::seconds(1);
+  const char* const quit_key = o.source == "keyboard" ? "x" : "Ctrl-C";
+  const std::string teleop_topic = contract::topic_name(topics::kTeleop, o.robot);
+  bool listening = false, ever_listened = false, said_waiting = false, robot_unheard = false;
+  const auto watch_robot = [&] {
+    const bool heard = teleop_out.matched() > 0;
+    if (heard && !listening) {
+      if (said_waiting) spdlog::info("{}: robot {}'s agent is listening", o.source, o.robot);
+      said_waiting = false;
+      ever_listened = true;
+    } else if (!heard && listening) {
+      spdlog::warn("{}: robot {}'s agent stopped listening on {}; waiting for it ({} quits)",
+                   o.source, o.robot, teleop_topic, quit_key);
+      said_waiting = true;
+    } else if (!heard && !ever_listened) {
+      const auto waited = Clock::now() - started;
+      if (!said_waiting && waited >= kSayWaitingAfter) {
+        spdlog::warn("{}: waiting for robot {}'s agent to listen on {} (at most {:g} s; {} quits)",
+                     o.source, o.robot, teleop_topic, o.wait_for_robot_s, quit_key);
+        said_waiting = true;
+      }
+      robot_unheard = waited >= std::chrono::duration<double>(o.wait_for_robot_s);
+    }
+    listening = heard;
+  };
   auto publish = [&](const teleop::OperatorCommand& c, bool train) {
     const double now = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
     teleop_out.write(teleop_command(o.robot, o.behavior, ++seq, 0, now, train, c.forward, c.strafe,
@@ -224,6 +264,8 @@ int run_human(const Options& o, teleop::Behavior behavior) {
       spdlog::info("training mode {}", training ? "on" : "off");
     }
     if (Clock::now() >= next) {
+      watch_robot();
+      if (robot_unheard) break;
       publish(r.command, training);
       next += period;
     }
@@ -235,6 +277,7 @@ int run_human(const Options& o, teleop::Behavior behavior) {
   source.reset();  // restores the terminal before the report
   fmt::print("recorded={} gaps={} write_failures={} rejected_input={} log={}\n", recorder.written(),
              recorder.gaps(), recorder.failed(), rejected_input, o.log_path);
+  if (robot_unheard) return robot_unheard_exit(o.robot, o.wait_for_robot_s, "");
   return status != 0 ? status : (recorder.failed() == 0 ? 0 : 1);
 }
 
@@ -443,12 +486,8 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
     return 1;
   }
   if (robot_unheard) {
-    std::fflush(stdout);
-    fmt::print(stderr,
-               "tacit-teleop: no reader of {} (robot {}'s agent) matched within {} s of the "
-               "sim's first tick; is the agent running on this DDS domain?\n",
-               contract::topic_name(topics::kTeleop, o.robot), o.robot, kMaxWaitForRobot.count());
-    return 1;
+    return robot_unheard_exit(o.robot, static_cast<double>(kMaxWaitForRobot.count()),
+                              " of the sim's first tick");
   }
   return recorder.failed() == 0 ? 0 : 1;
 }
@@ -473,6 +512,10 @@ int main(int argc, char** argv) {
   app.add_option("--wait-for-sim-s", o.wait_for_sim_s,
                  "demonstrator: give up (exit 1) if no episode has started after this many "
                  "seconds")
+      ->check(CLI::Range(0.1, 3600.0));
+  app.add_option("--wait-for-robot-s", o.wait_for_robot_s,
+                 "joystick, keyboard: give up (exit 1) if the robot's agent has not listened "
+                 "after this many seconds")
       ->check(CLI::Range(0.1, 3600.0));
   app.add_flag("--play", o.play,
                "demonstrator: play in the episodes another tool runs (e.g. tacit-eval, to measure "

@@ -4,7 +4,8 @@ add_dependencies(test_launch tacit-sim tacit-agent)
 # Lockstep runs under lost samples (tests/integration/test_determinism.cpp).
 tacit_add_test(test_determinism SOURCES test_determinism.cpp TIMEOUT 300 LABELS integration)
 add_dependencies(test_determinism tacit-sim tacit-agent)
-tacit_add_test(test_training SOURCES test_training.cpp LIBS tacit_training_log tacit_dds TIMEOUT 300
+# openpty() (the keyboard trainer on a pseudo-terminal) lives in libutil.
+tacit_add_test(test_training SOURCES test_training.cpp LIBS tacit_training_log tacit_dds util TIMEOUT 300
                LABELS integration)
 add_dependencies(test_training tacit-sim tacit-agent tacit-teleop)
 tacit_add_test(test_experiments SOURCES test_experiments.cpp LIBS tacit_dds TIMEOUT 300

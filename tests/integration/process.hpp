@@ -33,8 +33,9 @@ inline std::string build_dir() { return env_or("TACIT_BUILD_DIR", TACIT_TEST_BUI
 
 class ChildProcess {
  public:
+  // `stdin_fd`: the child's standard input (e.g. a pseudo-terminal), else /dev/null.
   ChildProcess(const std::vector<std::string>& argv, const std::map<std::string, std::string>& env,
-               const std::string& log_path) {
+               const std::string& log_path, int stdin_fd = -1) {
     std::vector<std::string> env_strings;
     for (char** e = environ; *e; ++e) {
       const std::string kv = *e;
@@ -55,8 +56,8 @@ class ChildProcess {
         dup2(fd, 2);
         close(fd);
       }
-      const int null = open("/dev/null", O_RDONLY);
-      if (null >= 0) dup2(null, 0);
+      const int in = stdin_fd >= 0 ? stdin_fd : open("/dev/null", O_RDONLY);
+      if (in >= 0) dup2(in, 0);
       std::vector<char*> args, envp;
       for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
       args.push_back(nullptr);

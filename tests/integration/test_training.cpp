@@ -1,10 +1,13 @@
 // Training end to end, as separate processes: the scripted demonstrator or a joystick (a
 // FIFO of struct js_event records) drives a robot in training mode; the recorder's log
-// stays readable when the recorder is killed with SIGKILL mid-run.
+// stays readable when the recorder is killed with SIGKILL mid-run; a person's trainer
+// (joystick, keyboard on a pseudo-terminal) says whether the robot listens.
 
 #include <gtest/gtest.h>
 #include <linux/joystick.h>
+#include <pty.h>
 #include <sys/stat.h>
+#include <termios.h>
 
 #include <cstring>
 #include <fstream>
@@ -43,10 +46,23 @@ struct TrainingRun {
                                  deploy_dir() + "/scenarios/" + scenario, "--log-level", "warn"},
         env(), dir + "/launch.log");
   }
-  std::unique_ptr<ChildProcess> teleop(std::vector<std::string> args) const {
+  std::unique_ptr<ChildProcess> teleop(std::vector<std::string> args, int stdin_fd = -1) const {
     std::vector<std::string> argv = {build_dir() + "/bin/tacit-teleop", "--robot", "r1"};
     argv.insert(argv.end(), args.begin(), args.end());
-    return std::make_unique<ChildProcess>(argv, env(), dir + "/teleop.log");
+    return std::make_unique<ChildProcess>(argv, env(), teleop_log(), stdin_fd);
+  }
+  std::string teleop_log() const { return dir + "/teleop.log"; }
+  // Whether the teleop's log says `text` within `timeout` (false at once if it exits first).
+  bool teleop_says(ChildProcess& teleop, const std::string& text,
+                   std::chrono::milliseconds timeout) const {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < deadline) {
+      const bool alive = teleop.running();
+      if (read_file(teleop_log()).find(text) != std::string::npos) return true;
+      if (!alive) return false;
+      std::this_thread::sleep_for(20ms);
+    }
+    return false;
   }
 };
 
@@ -209,6 +225,117 @@ TEST(Training, ADemonstratorWhoseRobotNeverListensSaysSoAndExitsNonZero) {
   EXPECT_NE(log.find("no reader of " + contract::topic_name(topics::kTeleop, "r1")),
             std::string::npos)
       << log;
+}
+
+// A person's trainer (joystick or keyboard) used to send commands whether or not the robot's
+// agent listened, and said nothing. It now says it is waiting for the robot, and gives up after
+// --wait-for-robot-s with one line (here a joystick and no agent at all).
+TEST(Training, AJoystickWhoseRobotNeverListensSaysSoAndExitsNonZero) {
+  TrainingRun run;
+  const std::string fifo = run.dir + "/js0";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
+  auto teleop = run.teleop({"--behavior", "go_sideline", "--source", "joystick", "--device", fifo,
+                            "--log", run.dir + "/g.csv", "--wait-for-robot-s", "3"});
+  const int fd = open(fifo.c_str(), O_WRONLY);  // waits for the teleop to open it
+  ASSERT_GE(fd, 0) << std::strerror(errno);
+  write_event(fd, JS_EVENT_AXIS, 1, -32767);
+  const auto code = teleop->wait_for(30s);
+  close(fd);
+  const std::string log = read_file(run.teleop_log());
+  ASSERT_TRUE(code) << "the trainer went on driving a robot nobody listened for\n" << log;
+  EXPECT_EQ(*code, 1) << log;
+  const std::string topic = contract::topic_name(topics::kTeleop, "r1");
+  EXPECT_NE(log.find("waiting for robot r1's agent to listen on " + topic), std::string::npos)
+      << log;
+  EXPECT_NE(log.find("no reader of " + topic + " (robot r1's agent) matched within 3 s;"),
+            std::string::npos)
+      << log;
+}
+
+// A pseudo-terminal for the keyboard trainer's standard input; the test keeps the slave open
+// to read the terminal's settings.
+struct Terminal {
+  int master = -1, slave = -1;
+  termios before{};
+  Terminal() {
+    EXPECT_EQ(openpty(&master, &slave, nullptr, nullptr, nullptr), 0) << std::strerror(errno);
+    before = settings();
+  }
+  ~Terminal() {
+    close(master);
+    close(slave);
+  }
+  termios settings() const {
+    termios t{};
+    EXPECT_EQ(tcgetattr(slave, &t), 0);
+    return t;
+  }
+  bool raw() const { return (settings().c_lflag & (ICANON | ECHO)) == 0; }
+  bool as_before() const {
+    const termios t = settings();
+    return t.c_iflag == before.c_iflag && t.c_oflag == before.c_oflag &&
+           t.c_lflag == before.c_lflag && std::memcmp(t.c_cc, before.c_cc, sizeof t.c_cc) == 0;
+  }
+  void type(const std::string& keys) const {
+    ASSERT_EQ(write(master, keys.data(), keys.size()), static_cast<ssize_t>(keys.size()));
+  }
+};
+
+// The keyboard trainer whose robot never listens exits 1 like the joystick's, and leaves the
+// terminal as it found it.
+TEST(Training, AKeyboardWhoseRobotNeverListensExitsNonZeroAndRestoresTheTerminal) {
+  TrainingRun run;
+  Terminal terminal;
+  ASSERT_FALSE(terminal.raw());
+  auto teleop = run.teleop({"--behavior", "get_object", "--source", "keyboard", "--log",
+                            run.dir + "/g.csv", "--wait-for-robot-s", "2"},
+                           terminal.slave);
+  ASSERT_TRUE(run.teleop_says(*teleop, "waiting for robot r1's agent", 20s))
+      << read_file(run.teleop_log());
+  EXPECT_TRUE(terminal.raw()) << "the trainer's terminal is not raw: the restore check below "
+                                 "would mean nothing";
+  const auto code = teleop->wait_for(30s);
+  const std::string log = read_file(run.teleop_log());
+  ASSERT_TRUE(code) << log;
+  EXPECT_EQ(*code, 1) << log;
+  EXPECT_NE(log.find("matched within 2 s;"), std::string::npos) << log;
+  EXPECT_TRUE(terminal.as_before());
+}
+
+// A person at the keyboard is told when the robot's agent listens and when it stops; keys reach
+// the robot in between, and quitting leaves the terminal as it was.
+TEST(Training, AKeyboardTrainerSaysWhenItsRobotListensAndWhenItStops) {
+  TrainingRun run;
+  Terminal terminal;
+  auto teleop = run.teleop({"--behavior", "get_object", "--source", "keyboard", "--log",
+                            run.dir + "/g.csv", "--wait-for-robot-s", "120"},
+                           terminal.slave);
+  ASSERT_TRUE(run.teleop_says(*teleop, "waiting for robot r1's agent", 20s))
+      << read_file(run.teleop_log());
+  contract::Participant robot({.name = "test_r1", .domain_id = run.domain});
+  auto teleop_in = robot.reader(topics::kTeleop, "r1");
+  ASSERT_TRUE(run.teleop_says(*teleop, "robot r1's agent is listening", 30s))
+      << read_file(run.teleop_log());
+  bool forward = false;
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  while (!forward && std::chrono::steady_clock::now() < deadline) {
+    terminal.type("w");
+    std::this_thread::sleep_for(50ms);
+    teleop_in->take([&](const msg::TeleopCommand& c) {
+      forward = forward || (c.training() && c.forward() > 0.9f);
+    });
+  }
+  EXPECT_TRUE(forward) << "no forward command reached the robot\n" << read_file(run.teleop_log());
+  robot.close(teleop_in);
+  EXPECT_TRUE(run.teleop_says(
+      *teleop,
+      "robot r1's agent stopped listening on " + contract::topic_name(topics::kTeleop, "r1"), 30s))
+      << read_file(run.teleop_log());
+  terminal.type("x");
+  const auto code = teleop->wait_for(10s);
+  ASSERT_TRUE(code) << read_file(run.teleop_log());
+  EXPECT_EQ(*code, 0) << read_file(run.teleop_log());
+  EXPECT_TRUE(terminal.as_before());
 }
 
 // A demonstrator with no sim, or with a sim that never leaves its warm-up (no agent for the
