@@ -17,6 +17,11 @@ using test::line_of;
 using test::TempDir;
 using test::WorldBuilder;
 
+::testing::AssertionResult mentions(const ConfigError& e, const std::string& text) {
+  if (std::string(e.what()).find(text) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "the error does not say \"" << text << "\": " << e.what();
+}
+
 // A valid configuration; each test breaks one thing in it.
 const std::string kGood =
     "controller: arbiter\n"
@@ -50,12 +55,18 @@ class ConfigErrorTest : public ::testing::Test {
     return make_controller(ConfigNode::load_file(path_));
   }
 
-  // Replaces `from` by `to` in the good configuration, loads it and returns the error.
-  ConfigError error_for(const std::string& from, const std::string& to) {
+  // The good configuration with `from` replaced by `to`.
+  static std::string good_with(const std::string& from, const std::string& to) {
     const auto at = kGood.find(from);
     EXPECT_NE(at, std::string::npos) << from;
     std::string text = kGood;
-    text.replace(at, from.size(), to);
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    return text;
+  }
+
+  // Replaces `from` by `to` in the good configuration, loads it and returns the error.
+  ConfigError error_for(const std::string& from, const std::string& to) {
+    const std::string text = good_with(from, to);
     broken_ = with_paths(text);
     try {
       load(text);
@@ -67,6 +78,15 @@ class ConfigErrorTest : public ::testing::Test {
     return ConfigError("", 0, "", "");
   }
   int line(const std::string& needle) const { return line_of(broken_, needle); }
+  // error_for, and the error names `key` and the line that holds `at`.
+  ConfigError error_at(const std::string& from, const std::string& to, const std::string& key,
+                       const std::string& at) {
+    SCOPED_TRACE("'" + from + "' -> '" + to + "'");
+    ConfigError e = error_for(from, to);
+    EXPECT_EQ(e.key(), key);
+    EXPECT_EQ(e.line(), line(at));
+    return e;
+  }
 
   TempDir dir_;
   std::string get_;
@@ -82,123 +102,98 @@ TEST_F(ConfigErrorTest, TheGoodConfigurationLoads) {
 }
 
 TEST_F(ConfigErrorTest, UnknownBehaviourInALayer) {
-  const auto e = error_for("{behavior: sideline, when", "{behavior: sidelien, when");
-  EXPECT_EQ(e.line(), line("sidelien"));
-  EXPECT_EQ(e.key(), "layers[0].parallel[1].behavior");
-  EXPECT_NE(std::string(e.what()).find(
-                "unknown behaviour 'sidelien' (defined under behaviors: get_ball, sideline)"),
-            std::string::npos)
-      << e.what();
+  const auto e = error_at("{behavior: sideline, when", "{behavior: sidelien, when",
+                          "layers[0].parallel[1].behavior", "sidelien");
+  EXPECT_TRUE(
+      mentions(e, "unknown behaviour 'sidelien' (defined under behaviors: get_ball, sideline)"));
 }
 
 TEST_F(ConfigErrorTest, UnknownLearntBehaviourName) {
-  const auto e = error_for("name: go_sideline", "name: go_sidelines");
-  EXPECT_EQ(e.line(), line("go_sidelines"));
-  EXPECT_EQ(e.key(), "behaviors.sideline.name");
-  EXPECT_NE(std::string(e.what()).find("unknown behaviour 'go_sidelines'"), std::string::npos);
+  const auto e = error_at("name: go_sideline", "name: go_sidelines", "behaviors.sideline.name",
+                          "go_sidelines");
+  EXPECT_TRUE(mentions(e, "unknown behaviour 'go_sidelines'"));
 }
 
 TEST_F(ConfigErrorTest, BadConditionSyntax) {
-  const auto e = error_for("when: \"not has_ball\"", "when: \"not has_ball and\"");
-  EXPECT_EQ(e.line(), line("not has_ball and"));
-  EXPECT_EQ(e.key(), "layers[0].parallel[0].when");
-  EXPECT_NE(std::string(e.what()).find("bad condition \"not has_ball and\": column 17: the "
-                                       "condition ends where a condition was expected"),
-            std::string::npos)
-      << e.what();
+  const auto e = error_at("when: \"not has_ball\"", "when: \"not has_ball and\"",
+                          "layers[0].parallel[0].when", "not has_ball and");
+  EXPECT_TRUE(mentions(e,
+                       "bad condition \"not has_ball and\": column 17: the "
+                       "condition ends where a condition was expected"));
 }
 
 TEST_F(ConfigErrorTest, UnknownConditionAtom) {
-  const auto e = error_for("until: has_ball", "until: has_the_ball");
-  EXPECT_EQ(e.line(), line("has_the_ball"));
-  EXPECT_EQ(e.key(), "layers[1].sequence[0].until");
-  EXPECT_NE(std::string(e.what()).find("unknown condition 'has_the_ball'"), std::string::npos)
-      << e.what();
+  const auto e = error_at("until: has_ball", "until: has_the_ball", "layers[1].sequence[0].until",
+                          "has_the_ball");
+  EXPECT_TRUE(mentions(e, "unknown condition 'has_the_ball'"));
 }
 
 TEST_F(ConfigErrorTest, DistancesAreMetres) {
-  const auto e = error_for("obstacle_ahead(0.5)", "obstacle_ahead(50)");
-  EXPECT_EQ(e.line(), line("obstacle_ahead(50)"));
-  EXPECT_EQ(e.key(), "layers[2].override.when");
-  EXPECT_NE(std::string(e.what()).find("must be in (0, 5] metres"), std::string::npos);
+  const auto e = error_at("obstacle_ahead(0.5)", "obstacle_ahead(50)", "layers[2].override.when",
+                          "obstacle_ahead(50)");
+  EXPECT_TRUE(mentions(e, "must be in (0, 5] metres"));
 }
 
 TEST_F(ConfigErrorTest, MissingCaseBase) {
-  const auto missing_key = error_for("    casebase: {sideline}\n", "");
-  EXPECT_EQ(missing_key.key(), "behaviors.sideline.casebase");
-  EXPECT_EQ(missing_key.line(), line("    name: go_sideline"));  // the behaviour's map
-  EXPECT_NE(std::string(missing_key.what()).find("missing"), std::string::npos);
+  const auto missing_key = error_at("    casebase: {sideline}\n", "", "behaviors.sideline.casebase",
+                                    "    name: go_sideline");  // the behaviour's map
+  EXPECT_TRUE(mentions(missing_key, "missing"));
 
-  const auto no_file = error_for("casebase: {sideline}", "casebase: /nonexistent/sideline.csv");
-  EXPECT_EQ(no_file.key(), "behaviors.sideline.casebase");
-  EXPECT_EQ(no_file.line(), line("/nonexistent/sideline.csv"));
-  EXPECT_NE(std::string(no_file.what()).find("/nonexistent/sideline.csv"), std::string::npos);
+  const auto no_file = error_at("casebase: {sideline}", "casebase: /nonexistent/sideline.csv",
+                                "behaviors.sideline.casebase", "/nonexistent/sideline.csv");
+  EXPECT_TRUE(mentions(no_file, "/nonexistent/sideline.csv"));
 
   const auto wrong_kind = error_for("casebase: {sideline}", "casebase: {get}");
   EXPECT_EQ(wrong_kind.key(), "behaviors.sideline.casebase");
-  EXPECT_NE(std::string(wrong_kind.what()).find("is a case-base for get_object, not go_sideline"),
-            std::string::npos);
+  EXPECT_TRUE(mentions(wrong_kind, "is a case-base for get_object, not go_sideline"));
 }
 
 TEST_F(ConfigErrorTest, StructuralMistakes) {
-  auto e = error_for("  - sequence:", "  - sequense:");
-  EXPECT_EQ(e.key(), "layers[1].sequense");
-  EXPECT_EQ(e.line(), line("sequense"));
+  error_at("  - sequence:", "  - sequense:", "layers[1].sequense", "sequense");
 
-  e = error_for("      - {behavior: get_ball, until: has_ball}\n",
-                "      - {behavior: get_ball}\n");
+  auto e = error_for("      - {behavior: get_ball, until: has_ball}\n",
+                     "      - {behavior: get_ball}\n");
   EXPECT_EQ(e.key(), "layers[1].sequence[0].until");
-  EXPECT_NE(std::string(e.what()).find("the steps after this one never run"), std::string::npos);
+  EXPECT_TRUE(mentions(e, "the steps after this one never run"));
 
   e = error_for("      - {behavior: get_ball, until: has_ball}\n",
                 "      - {behavior: get_ball, until: has_ball, back_when: \"not has_ball\"}\n");
   EXPECT_EQ(e.key(), "layers[1].sequence[0].back_when");
-  EXPECT_NE(std::string(e.what()).find("no step before it"), std::string::npos);
+  EXPECT_TRUE(mentions(e, "no step before it"));
 
   e = error_for("      - {behavior: sideline}\n",
                 "      - {behavior: sideline, back_when: has_bal}\n");
   EXPECT_EQ(e.key(), "layers[1].sequence[1].back_when");
 
-  e = error_for("weight: 2", "weight: 0");
-  EXPECT_EQ(e.key(), "layers[0].parallel[1].weight");
-  EXPECT_EQ(e.line(), line("weight: 0"));
-
-  e = error_for("when: has_ball, weight", "wen: has_ball, weight");
-  EXPECT_EQ(e.key(), "layers[0].parallel[1].wen");
-  EXPECT_EQ(e.line(), line("wen:"));
+  error_at("weight: 2", "weight: 0", "layers[0].parallel[1].weight", "weight: 0");
+  error_at("when: has_ball, weight", "wen: has_ball, weight", "layers[0].parallel[1].wen", "wen:");
 
   e = error_for("bind: {object: ball}", "bind: {object: ballz}");
   EXPECT_EQ(e.key(), "behaviors.get_ball.bind.object");
-  EXPECT_NE(std::string(e.what()).find("unknown object 'ballz'"), std::string::npos);
+  EXPECT_TRUE(mentions(e, "unknown object 'ballz'"));
 
   e = error_for("controller: arbiter", "controller: arbitre");
   EXPECT_EQ(e.key(), "controller");
   EXPECT_EQ(e.line(), 1);
-  EXPECT_NE(std::string(e.what()).find("(expected arbiter, learnt_behavior,"), std::string::npos);
+  EXPECT_TRUE(mentions(e, "(expected arbiter, learnt_behavior,"));
 }
 
 TEST_F(ConfigErrorTest, TheBallContestIsOneTopLevelSetting) {
   // contesting_ball without the radius would never hold: it is rejected where it is used.
-  auto e = error_for("when: \"obstacle_ahead(0.5)\"",
-                     "when: \"obstacle_ahead(0.5) and not contesting_ball\"");
-  EXPECT_EQ(e.key(), "layers[2].override.when");
-  EXPECT_EQ(e.line(), line("contesting_ball"));
-  EXPECT_NE(std::string(e.what()).find("needs contest_ball_m"), std::string::npos) << e.what();
+  const std::string contested = "when: \"obstacle_ahead(0.5) and not contesting_ball\"";
+  auto e = error_at("when: \"obstacle_ahead(0.5)\"", contested, "layers[2].override.when",
+                    "contesting_ball");
+  EXPECT_TRUE(mentions(e, "needs contest_ball_m"));
 
   // With it, the same condition loads.
-  const auto at = kGood.find("when: \"obstacle_ahead(0.5)\"");
-  std::string text = kGood;
-  text.replace(at, 27, "when: \"obstacle_ahead(0.5) and not contesting_ball\"");
-  EXPECT_NO_THROW(load(text + "contest_ball_m: 0.3\n"));
+  EXPECT_NO_THROW(
+      load(good_with("when: \"obstacle_ahead(0.5)\"", contested) + "contest_ball_m: 0.3\n"));
 
   // The radius is metres, and avoid collision no longer has a key of its own for it.
-  e = error_for("layers:", "contest_ball_m: 30\nlayers:");
-  EXPECT_EQ(e.key(), "contest_ball_m");
-  EXPECT_EQ(e.line(), line("contest_ball_m: 30"));
-  e = error_for("layers:", "avoid_collision: {enabled: true, contest_ball_m: 0.3}\nlayers:");
-  EXPECT_EQ(e.key(), "avoid_collision.contest_ball_m");
-  EXPECT_EQ(e.line(), line("avoid_collision"));
-  EXPECT_NE(std::string(e.what()).find("moved to the top level"), std::string::npos) << e.what();
+  error_at("layers:", "contest_ball_m: 30\nlayers:", "contest_ball_m", "contest_ball_m: 30");
+  e = error_at("layers:", "avoid_collision: {enabled: true, contest_ball_m: 0.3}\nlayers:",
+               "avoid_collision.contest_ball_m", "avoid_collision");
+  EXPECT_TRUE(mentions(e, "moved to the top level"));
 }
 
 // The paper's test 2 attacker (sec. IV) over the shipped case-bases: the right behaviours
