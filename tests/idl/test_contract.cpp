@@ -49,6 +49,19 @@ class ContractTest : public ::testing::Test {
     return got;
   }
 
+  // Whether `sample` arrives, equal to what was sent.
+  template <typename Msg, typename PubSub>
+  ::testing::AssertionResult round_trips(const Topic<Msg, PubSub>& topic, const Msg& sample,
+                                         std::string_view robot = "r1") {
+    const std::string name = topic_name(topic, robot);
+    const auto got = round_trip(topic, sample, robot);
+    if (!got) return ::testing::AssertionFailure() << "nothing arrived on " << name;
+    if (!(*got == sample)) {
+      return ::testing::AssertionFailure() << "what arrived on " << name << " is not what was sent";
+    }
+    return ::testing::AssertionSuccess();
+  }
+
   Participant a_;
   Participant b_;
 };
@@ -85,9 +98,7 @@ TEST_F(ContractTest, SensingRoundTrips) {
   o.team(msg::TEAM_YELLOW);
   o.range(0.7f);
   s.objects().push_back(o);
-  const auto got = round_trip(topics::kSensing, s);
-  ASSERT_TRUE(got);
-  EXPECT_EQ(*got, s);
+  EXPECT_TRUE(round_trips(topics::kSensing, s));
 }
 
 // A camera frame (208 x 160 bgr8, about 100 kB) in the sensing sample arrives whole.
@@ -103,9 +114,7 @@ TEST_F(ContractTest, SensingWithACameraImageRoundTripsAndIsChecked) {
     s.image().data()[i] = static_cast<std::uint8_t>(i * 31);
   }
   EXPECT_TRUE(is_valid(s));
-  const auto got = round_trip(topics::kSensing, s);
-  ASSERT_TRUE(got);
-  EXPECT_EQ(*got, s);
+  EXPECT_TRUE(round_trips(topics::kSensing, s));
 
   msg::RobotSensing bad = s;
   bad.image().data().pop_back();  // not width * height * 3
@@ -166,9 +175,7 @@ TEST_F(ContractTest, PoseCommandTeleopStatusRoundTrip) {
   p.covariance()[0] = 0.01;
   p.ball_seen(true);
   p.ball_x(0.1);
-  auto gp = round_trip(topics::kTeamPose, p, "r2");
-  ASSERT_TRUE(gp);
-  EXPECT_EQ(*gp, p);
+  EXPECT_TRUE(round_trips(topics::kTeamPose, p, "r2"));
 
   msg::MotionCommand c;
   c.robot_id("r1");
@@ -176,9 +183,7 @@ TEST_F(ContractTest, PoseCommandTeleopStatusRoundTrip) {
   c.forward(0.5f);
   c.turn(-1.0f);
   c.action(msg::ACTION_KICK);
-  auto gc = round_trip(topics::kCommand, c);
-  ASSERT_TRUE(gc);
-  EXPECT_EQ(*gc, c);
+  EXPECT_TRUE(round_trips(topics::kCommand, c));
 
   msg::TeleopCommand t;
   t.robot_id("r1");
@@ -186,9 +191,7 @@ TEST_F(ContractTest, PoseCommandTeleopStatusRoundTrip) {
   t.training(true);
   t.behavior("get_object");
   t.strafe(0.25f);
-  auto gt = round_trip(topics::kTeleop, t);
-  ASSERT_TRUE(gt);
-  EXPECT_EQ(*gt, t);
+  EXPECT_TRUE(round_trips(topics::kTeleop, t));
 
   msg::AgentStatus st;
   st.robot_id("r1");
@@ -200,18 +203,14 @@ TEST_F(ContractTest, PoseCommandTeleopStatusRoundTrip) {
   act.case_id(17);
   act.case_distance(3.5f);
   st.behaviors().push_back(act);
-  auto gs = round_trip(topics::kAgentStatus, st);
-  ASSERT_TRUE(gs);
-  EXPECT_EQ(*gs, st);
+  EXPECT_TRUE(round_trips(topics::kAgentStatus, st));
 
   msg::ParticleCloud pc;
   pc.robot_id("r2");
   pc.tick(9);
   pc.x({0.1f, -0.5f});
   pc.y({0.2f, 0.7f});
-  auto gcloud = round_trip(topics::kParticles, pc, "r2");
-  ASSERT_TRUE(gcloud);
-  EXPECT_EQ(*gcloud, pc);
+  EXPECT_TRUE(round_trips(topics::kParticles, pc, "r2"));
 }
 
 // wait_for_reader wakes on the writer's publication-matched event: false while no reader
@@ -257,9 +256,7 @@ TEST_F(ContractTest, SimTopicsRoundTrip) {
   r.team(msg::TEAM_YELLOW);
   r.pose().y(-0.4);
   t.robots().push_back(r);
-  auto gt = round_trip(topics::kSimTruth, t);
-  ASSERT_TRUE(gt);
-  EXPECT_EQ(*gt, t);
+  EXPECT_TRUE(round_trips(topics::kSimTruth, t));
 
   msg::GameState g;
   g.episode(4);
@@ -267,18 +264,14 @@ TEST_F(ContractTest, SimTopicsRoundTrip) {
   g.phase(msg::PHASE_GOAL);
   g.score_blue(1);
   g.last_event("goal");
-  auto gg = round_trip(topics::kGameState, g);
-  ASSERT_TRUE(gg);
-  EXPECT_EQ(*gg, g);
+  EXPECT_TRUE(round_trips(topics::kGameState, g));
 
   msg::SimControl c;
   c.request_id(1);
   c.command(msg::SIM_RESET);
   c.seed(77);
   c.scenario("deploy/scenarios/test2.yaml");
-  auto gc = round_trip(topics::kSimControl, c);
-  ASSERT_TRUE(gc);
-  EXPECT_EQ(*gc, c);
+  EXPECT_TRUE(round_trips(topics::kSimControl, c));
 }
 
 TEST_F(ContractTest, NonFiniteAndOutOfRangeSamplesAreRejectedAndCounted) {
