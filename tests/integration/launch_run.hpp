@@ -20,14 +20,7 @@ inline int unique_domain() { return claim_domain(); }
 
 struct LaunchRun {
   int domain = unique_domain();
-  std::string dir;
-  LaunchRun() {
-    dir = (std::filesystem::temp_directory_path() /
-           ("tacit_it_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name()))
-              .string();
-    std::filesystem::create_directories(dir);
-  }
+  std::string dir = fresh_test_dir("tacit_it");
   std::map<std::string, std::string> env() const {
     return {{"TACIT_DOMAIN_ID", std::to_string(domain)}, {"TACIT_BUILD_DIR", build_dir()}};
   }

@@ -4,6 +4,7 @@
 // file, and the test can ask which processes carry a given environment entry.
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/types.h>
 #include <sys/wait.h>
@@ -146,6 +147,17 @@ inline std::string processes_left_with_env(
     out += std::to_string(pid) + " " + cmd + "\n";
   }
   return out;
+}
+
+// A fresh, empty directory for the running test's files and logs:
+// <temp>/<prefix>_<pid>_<test name>.
+inline std::string fresh_test_dir(const std::string& prefix) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   (prefix + "_" + std::to_string(getpid()) + "_" +
+                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
 }
 
 inline std::string read_file(const std::string& path) {

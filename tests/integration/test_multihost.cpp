@@ -55,12 +55,7 @@ class MultiHostRun {
                         std::map<std::string, LinkImpairment> links = {})
       : lab_({"sim", "r1", "r2", "r3", "obs"}, std::move(links)),
         scenario_(deploy_dir() + "/scenarios/" + scenario) {
-    dir_ = (std::filesystem::temp_directory_path() /
-            ("tacit_mh_" + std::to_string(getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name()))
-               .string();
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
+    dir_ = fresh_test_dir("tacit_mh");
     server_ = lab_.address("sim") + ":11811";
     // The robots of the scenario, as deploy/tacit launch finds them.
     const std::string list = dir_ + "/robots.txt";

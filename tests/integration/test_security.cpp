@@ -21,17 +21,8 @@ using Clock = std::chrono::steady_clock;
 
 struct SecureRun {
   int domain = claim_domain(57);
-  std::string dir;
-  std::string security;  // the team's security directory
-  SecureRun() {
-    dir = (std::filesystem::temp_directory_path() /
-           ("tacit_sec_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name()))
-              .string();
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    security = dir + "/security";
-  }
+  std::string dir = fresh_test_dir("tacit_sec");
+  std::string security = dir + "/security";  // the team's security directory
   std::map<std::string, std::string> env() const {
     return {{"TACIT_DOMAIN_ID", std::to_string(domain)},
             {"TACIT_BUILD_DIR", build_dir()},

@@ -28,15 +28,7 @@ namespace topics = tacit::contract::topics;
 
 struct TrainingRun {
   int domain = claim_domain(101);
-  std::string dir;
-  TrainingRun() {
-    dir = (std::filesystem::temp_directory_path() /
-           ("tacit_train_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name()))
-              .string();
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-  }
+  std::string dir = fresh_test_dir("tacit_train");
   std::map<std::string, std::string> env() const {
     return {{"TACIT_DOMAIN_ID", std::to_string(domain)}, {"TACIT_BUILD_DIR", build_dir()}};
   }

@@ -20,14 +20,7 @@ using namespace std::chrono_literals;
 
 struct ViewerRun {
   int domain = claim_domain();
-  fs::path dir;
-  ViewerRun() {
-    dir = fs::temp_directory_path() /
-          ("tacit_viewer_it_" + std::to_string(getpid()) + "_" +
-           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
+  fs::path dir = fresh_test_dir("tacit_viewer_it");
   std::map<std::string, std::string> env() const {
     return {{"TACIT_DOMAIN_ID", std::to_string(domain)}, {"TACIT_BUILD_DIR", build_dir()}};
   }
