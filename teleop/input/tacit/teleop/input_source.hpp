@@ -48,6 +48,39 @@ struct PollResult {
   bool ok() const { return error == InputError::kNone; }
 };
 
+// What every source keeps beside its axes: its error (permanent), the quit request (sticky)
+// and the impulses (action, training toggle) seen since its last result.
+struct SourceState {
+  Action action = Action::kNone;
+  bool toggle_training = false;
+  bool quit = false;
+  InputError error = InputError::kNone;
+  int error_number = 0;
+
+  bool failed() const { return error != InputError::kNone; }
+  // A failure forgets the impulses: a robot whose trainer lost the device does not kick.
+  void fail(InputError e, int number) {
+    error = e;
+    error_number = number;
+    action = Action::kNone;
+    toggle_training = false;
+  }
+  // A result with the error and the quit request and, while there is no error, the impulses,
+  // each in exactly this one result. The source adds its axes when the result is ok().
+  PollResult take_result() {
+    PollResult r;
+    r.error = error;
+    r.error_number = error_number;
+    r.command.quit = quit;
+    if (failed()) return r;
+    r.command.action = action;
+    r.command.toggle_training = toggle_training;
+    action = Action::kNone;
+    toggle_training = false;
+    return r;
+  }
+};
+
 class InputOpenError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;  // message: "<path>: <problem>"

@@ -160,11 +160,8 @@ JoystickSource::~JoystickSource() {
 }
 
 void JoystickSource::fail(InputError error, int error_number) {
-  error_ = error;
-  error_number_ = error_number;
+  state_.fail(error, error_number);
   axes_.fill(0);
-  pending_action_ = Action::kNone;
-  pending_toggle_ = false;
   if (partial_size_ != 0) ++stats_.rejected_events;  // a record cut short by the end
   partial_size_ = 0;
   ::close(fd_);
@@ -190,10 +187,10 @@ void JoystickSource::apply(const unsigned char* record) {
     // A press is an impulse. INIT events report the state at open time, not a press.
     if (e.value == 1 && !init) {
       const int b = e.number;
-      if (b == params_.kick_button) pending_action_ = Action::kKick;
-      if (b == params_.pass_button) pending_action_ = Action::kPass;
-      if (b == params_.toggle_training_button) pending_toggle_ = true;
-      if (b == params_.quit_button) quit_ = true;
+      if (b == params_.kick_button) state_.action = Action::kKick;
+      if (b == params_.pass_button) state_.action = Action::kPass;
+      if (b == params_.toggle_training_button) state_.toggle_training = true;
+      if (b == params_.quit_button) state_.quit = true;
     }
   } else {
     ++stats_.rejected_events;
@@ -213,23 +210,16 @@ double JoystickSource::axis_value(const AxisBinding& binding) const {
 }
 
 PollResult JoystickSource::result() {
-  PollResult r;
-  r.error = error_;
-  r.error_number = error_number_;
-  r.command.quit = quit_;
-  if (error_ != InputError::kNone) return r;
+  PollResult r = state_.take_result();
+  if (!r.ok()) return r;
   r.command.forward = axis_value(params_.forward);
   r.command.strafe = axis_value(params_.strafe);
   r.command.turn = axis_value(params_.turn);
-  r.command.action = pending_action_;
-  r.command.toggle_training = pending_toggle_;
-  pending_action_ = Action::kNone;
-  pending_toggle_ = false;
   return r;
 }
 
 PollResult JoystickSource::poll(std::chrono::milliseconds timeout) {
-  if (error_ != InputError::kNone) return result();
+  if (state_.failed()) return result();
   pollfd pfd{fd_, POLLIN, 0};
   const int ready = ::poll(&pfd, 1, static_cast<int>(std::max<std::int64_t>(timeout.count(), 0)));
   if (ready < 0) {

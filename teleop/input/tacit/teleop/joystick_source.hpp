@@ -83,11 +83,7 @@ class JoystickSource final : public InputSource {
   std::array<std::int16_t, kMaxAxes> axes_{};
   std::array<unsigned char, 8> partial_{};  // sizeof(struct js_event), checked in the .cpp
   std::size_t partial_size_ = 0;
-  Action pending_action_ = Action::kNone;
-  bool pending_toggle_ = false;
-  bool quit_ = false;
-  InputError error_ = InputError::kNone;
-  int error_number_ = 0;
+  SourceState state_;
   JoystickStats stats_;
 };
 

@@ -87,17 +87,17 @@ void KeyboardSource::handle(unsigned char byte, Clock::time_point t) {
       held_.fill(HeldKey{});
       break;
     case 'k':
-      pending_action_ = Action::kKick;
+      state_.action = Action::kKick;
       break;
     case 'p':
-      pending_action_ = Action::kPass;
+      state_.action = Action::kPass;
       break;
     case 't':
-      pending_toggle_ = true;
+      state_.toggle_training = true;
       break;
     case 'x':
     case kCtrlC:
-      quit_ = true;
+      state_.quit = true;
       break;
     case kEsc:
       escape_ = Escape::kAfterEsc;
@@ -110,19 +110,13 @@ void KeyboardSource::handle(unsigned char byte, Clock::time_point t) {
 }
 
 void KeyboardSource::fail(InputError error, int error_number) {
-  error_ = error;
-  error_number_ = error_number;
+  state_.fail(error, error_number);
   held_.fill(HeldKey{});
-  pending_action_ = Action::kNone;
-  pending_toggle_ = false;
 }
 
 PollResult KeyboardSource::result(Clock::time_point now) {
-  PollResult r;
-  r.error = error_;
-  r.error_number = error_number_;
-  r.command.quit = quit_;
-  if (error_ != InputError::kNone) return r;
+  PollResult r = state_.take_result();
+  if (!r.ok()) return r;
   for (HeldKey& key : held_) {
     const auto limit = std::chrono::milliseconds(key.repeated ? params_.release_after_ms
                                                               : params_.first_release_after_ms);
@@ -131,15 +125,11 @@ PollResult KeyboardSource::result(Clock::time_point now) {
   r.command.forward = held_[kForward].direction;
   r.command.strafe = held_[kStrafe].direction;
   r.command.turn = held_[kTurn].direction;
-  r.command.action = pending_action_;
-  r.command.toggle_training = pending_toggle_;
-  pending_action_ = Action::kNone;
-  pending_toggle_ = false;
   return r;
 }
 
 PollResult KeyboardSource::poll(std::chrono::milliseconds timeout) {
-  if (error_ != InputError::kNone) return result(now_());
+  if (state_.failed()) return result(now_());
   int wait_ms = static_cast<int>(std::max<std::int64_t>(timeout.count(), 0));
   unsigned char buffer[256];
   for (int reads = 0; reads < kMaxReadsPerPoll; ++reads) {

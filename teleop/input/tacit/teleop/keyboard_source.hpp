@@ -70,11 +70,7 @@ class KeyboardSource final : public InputSource {
   RawTerminal terminal_;
   std::array<HeldKey, kAxes> held_{};
   Escape escape_ = Escape::kNone;
-  Action pending_action_ = Action::kNone;
-  bool pending_toggle_ = false;
-  bool quit_ = false;
-  InputError error_ = InputError::kNone;
-  int error_number_ = 0;
+  SourceState state_;
   std::uint64_t ignored_ = 0;
 };
 
