@@ -4,6 +4,7 @@
 // file, and the test can ask which processes carry a given environment entry.
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/types.h>
 #include <sys/wait.h>
@@ -33,8 +34,9 @@ inline std::string build_dir() { return env_or("TACIT_BUILD_DIR", TACIT_TEST_BUI
 
 class ChildProcess {
  public:
+  // `stdin_fd`: the child's standard input (e.g. a pseudo-terminal), else /dev/null.
   ChildProcess(const std::vector<std::string>& argv, const std::map<std::string, std::string>& env,
-               const std::string& log_path) {
+               const std::string& log_path, int stdin_fd = -1) {
     std::vector<std::string> env_strings;
     for (char** e = environ; *e; ++e) {
       const std::string kv = *e;
@@ -55,8 +57,8 @@ class ChildProcess {
         dup2(fd, 2);
         close(fd);
       }
-      const int null = open("/dev/null", O_RDONLY);
-      if (null >= 0) dup2(null, 0);
+      const int in = stdin_fd >= 0 ? stdin_fd : open("/dev/null", O_RDONLY);
+      if (in >= 0) dup2(in, 0);
       std::vector<char*> args, envp;
       for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
       args.push_back(nullptr);
@@ -145,6 +147,17 @@ inline std::string processes_left_with_env(
     out += std::to_string(pid) + " " + cmd + "\n";
   }
   return out;
+}
+
+// A fresh, empty directory for the running test's files and logs:
+// <temp>/<prefix>_<pid>_<test name>.
+inline std::string fresh_test_dir(const std::string& prefix) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   (prefix + "_" + std::to_string(getpid()) + "_" +
+                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
 }
 
 inline std::string read_file(const std::string& path) {
