@@ -22,6 +22,7 @@
 #include "tacit/teleop/demonstrator.hpp"
 #include "tacit/teleop/joystick_source.hpp"
 #include "tacit/teleop/keyboard_source.hpp"
+#include "tacit/teleop/raw_terminal.hpp"
 #include "tacit/training/training_log.hpp"
 
 namespace {
@@ -30,6 +31,9 @@ using namespace tacit;
 namespace msg = tacit::msg;
 namespace topics = tacit::contract::topics;
 using Clock = std::chrono::steady_clock;
+// How long a human trainer's last command (stop, leave training mode) may take to be
+// acknowledged by the robot before the process exits anyway.
+constexpr auto kFlushLastCommand = std::chrono::milliseconds(1000);
 
 // What each behaviour's inputs are bound to while it is trained (Table I objects).
 std::map<std::string, std::string> default_bindings(teleop::Behavior b) {
@@ -271,6 +275,12 @@ int run_human(const Options& o, teleop::Behavior behavior) {
     }
   }
   publish({}, false);  // leave training mode, standing still
+  // ...and see it delivered: deleting the writer at exit drops a sample not yet acknowledged,
+  // and the robot would then walk on its last command until that went stale.
+  if (listening && !teleop_out.flush(kFlushLastCommand)) {
+    spdlog::warn("{}: robot {}'s agent did not acknowledge the last (stop) command", o.source,
+                 o.robot);
+  }
   samples->take([&](const msg::TrainingSample& smp) { recorder.on_sample(smp); });
   recorder.sync();
   const std::uint64_t rejected_input = source->rejected();
@@ -496,6 +506,9 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
 
 int main(int argc, char** argv) {
   tacit::contract::install_shutdown_handler();
+  // A second Ctrl-C (or SIGTERM/SIGHUP) ends the process at once: put the keyboard
+  // trainer's terminal back first.
+  tacit::contract::set_last_resort_hook(tacit::teleop::restore_raw_terminals);
   CLI::App app{"tacit-teleop: train a robot by joystick, keyboard or scripted demonstrator"};
   Options o;
   std::string log_level = "info";

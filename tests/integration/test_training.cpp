@@ -330,6 +330,48 @@ TEST(Training, AKeyboardTrainerSaysWhenItsRobotListensAndWhenItStops) {
   EXPECT_TRUE(terminal.as_before());
 }
 
+// A keyboard trainer whose terminal hangs up (or that gets `kill -HUP`) shuts down as on
+// Ctrl-C: the terminal is put back, and its last command, stop and leave training mode, is
+// delivered before it exits (before, SIGHUP's default action killed it with the terminal raw
+// and the robot walking on its last command until that went stale).
+TEST(Training, AKeyboardTrainerHungUpRestoresTheTerminalAndStopsItsRobot) {
+  TrainingRun run;
+  Terminal terminal;
+  contract::Participant robot({.name = "test_r1", .domain_id = run.domain});
+  auto teleop_in = robot.reader(topics::kTeleop, "r1");
+  auto teleop = run.teleop({"--behavior", "get_object", "--source", "keyboard", "--log",
+                            run.dir + "/g.csv", "--wait-for-robot-s", "120"},
+                           terminal.slave);
+  bool forward = false;
+  msg::TeleopCommand last;
+  const auto deadline = std::chrono::steady_clock::now() + 30s;
+  while (!forward && std::chrono::steady_clock::now() < deadline) {
+    terminal.type("w");
+    std::this_thread::sleep_for(50ms);
+    teleop_in->take([&](const msg::TeleopCommand& c) {
+      forward = forward || (c.training() && c.forward() > 0.9f);
+    });
+  }
+  ASSERT_TRUE(forward) << "no forward command reached the robot\n" << read_file(run.teleop_log());
+  ASSERT_TRUE(terminal.raw());
+  teleop->signal(SIGHUP);
+  const auto code = teleop->wait_for(20s);
+  ASSERT_TRUE(code) << read_file(run.teleop_log());
+  EXPECT_FALSE(teleop->killed_by_signal()) << "SIGHUP's default action ended it";
+  EXPECT_EQ(*code, 0) << read_file(run.teleop_log());
+  EXPECT_TRUE(terminal.as_before()) << "the terminal was left raw";
+  int taken = 0;
+  teleop_in->take([&](const msg::TeleopCommand& c) {
+    last = c;
+    ++taken;
+  });
+  ASSERT_GT(taken, 0) << "no command after the hang-up";
+  EXPECT_FALSE(last.training()) << "the last command left the robot in training mode";
+  EXPECT_EQ(last.forward(), 0.0f);
+  EXPECT_EQ(last.strafe(), 0.0f);
+  EXPECT_EQ(last.turn(), 0.0f);
+}
+
 // A demonstrator with no sim, or with a sim that never leaves its warm-up (no agent for the
 // robot, so the lockstep sim waits for it), used to wait silently for ever. It now gives up
 // after --wait-for-sim-s with one line saying what it waited for.

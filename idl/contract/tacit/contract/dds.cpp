@@ -85,12 +85,15 @@ void apply_user_data_transport(dds::DomainParticipantQos& qos, const std::string
 }
 
 std::atomic<bool> g_shutdown{false};
+std::atomic<void (*)() noexcept> g_last_resort_hook{nullptr};
 std::mutex g_waiters_mutex;
 std::set<DataWaiter*> g_waiters;
+std::set<const PublicationMatches*> g_matches;  // under g_waiters_mutex too
 
 void wake_all_waiters() {
   std::lock_guard<std::mutex> lock(g_waiters_mutex);
   for (DataWaiter* w : g_waiters) w->wake();
+  for (const PublicationMatches* m : g_matches) m->wake();
 }
 }  // namespace
 
@@ -255,6 +258,23 @@ dds::Topic* Participant::find_or_create_topic(const std::string& name, dds::Type
   return topic;
 }
 
+PublicationMatches::PublicationMatches() {
+  std::lock_guard<std::mutex> lock(g_waiters_mutex);
+  g_matches.insert(this);
+}
+
+PublicationMatches::~PublicationMatches() {
+  std::lock_guard<std::mutex> lock(g_waiters_mutex);
+  g_matches.erase(this);
+}
+
+void PublicationMatches::wake() const {
+  // Taking the lock orders the wake after a waiter's check of shutdown_requested(), so the
+  // notification cannot fall between its check and its sleep.
+  { std::lock_guard<std::mutex> lock(mutex_); }
+  changed_.notify_all();
+}
+
 void PublicationMatches::on_publication_matched(dds::DataWriter* /*writer*/,
                                                 const dds::PublicationMatchedStatus& status) {
   {
@@ -266,7 +286,9 @@ void PublicationMatches::on_publication_matched(dds::DataWriter* /*writer*/,
 
 bool PublicationMatches::wait_for_reader(std::chrono::milliseconds timeout) const {
   std::unique_lock<std::mutex> lock(mutex_);
-  return changed_.wait_for(lock, timeout, [this] { return current_ > 0; });
+  return changed_.wait_for(lock, timeout, [this] {
+    return current_ > 0 || shutdown_requested();
+  }) && current_ > 0;
 }
 
 std::pair<dds::DataWriter*, const PublicationMatches*> Participant::make_writer(
@@ -351,17 +373,23 @@ void install_shutdown_handler() {
     sigemptyset(&set);
     sigaddset(&set, SIGINT);
     sigaddset(&set, SIGTERM);
+    sigaddset(&set, SIGHUP);  // the terminal closed, or `kill -HUP`: leave cleanly as well
     pthread_sigmask(SIG_BLOCK, &set, nullptr);
     std::thread([set]() mutable {
       int sig = 0;
       while (sigwait(&set, &sig) == 0) {
-        if (shutdown_requested()) std::_Exit(128 + sig);  // a second signal: leave now
+        if (shutdown_requested()) {  // a second signal: leave now
+          if (auto hook = g_last_resort_hook.load()) hook();
+          std::_Exit(128 + sig);
+        }
         spdlog::info("signal {}: shutting down", sig);
         request_shutdown();
       }
     }).detach();
   });
 }
+
+void set_last_resort_hook(void (*hook)() noexcept) { g_last_resort_hook.store(hook); }
 
 bool shutdown_requested() { return g_shutdown.load(std::memory_order_relaxed); }
 

@@ -71,10 +71,15 @@ class WriterPartitions {
 // every event) and kept by the participant for the writer's life.
 class PublicationMatches : public dds::DataWriterListener {
  public:
+  PublicationMatches();  // registered so that a shutdown request ends its waits
+  ~PublicationMatches() override;
+  PublicationMatches(const PublicationMatches&) = delete;
+  PublicationMatches& operator=(const PublicationMatches&) = delete;
   void on_publication_matched(dds::DataWriter* writer,
                               const dds::PublicationMatchedStatus& status) override;
-  // False if no reader has matched within `timeout`.
+  // False if no reader has matched within `timeout`, or shutdown was requested first.
   bool wait_for_reader(std::chrono::milliseconds timeout) const;
+  void wake() const;  // a waiter re-checks (shutdown_requested())
 
  private:
   mutable std::mutex mutex_;
@@ -109,7 +114,8 @@ class Writer {
                : 0;
   }
   // Waits until a reader has matched, at most `timeout` (a start-up wait: a sample written
-  // before a reader matches a volatile writer never reaches it); false if none has.
+  // before a reader matches a volatile writer never reaches it); false if none has, or if
+  // shutdown was requested (Ctrl-C) meanwhile.
   bool wait_for_reader(std::chrono::milliseconds timeout) const {
     return matches_ && matches_->wait_for_reader(timeout);
   }
@@ -293,10 +299,14 @@ class DataWaiter {
   dds::GuardCondition guard_;
 };
 
-// Call first in main(), before any DDS entity exists: blocks SIGINT/SIGTERM in every
+// Call first in main(), before any DDS entity exists: blocks SIGINT/SIGTERM/SIGHUP in every
 // thread and handles them on one thread of its own, which sets shutdown_requested() and
-// wakes every DataWaiter.
+// wakes every DataWaiter and every wait for a reader. A second signal ends the process at
+// once, after the last-resort hook.
 void install_shutdown_handler();
+// Run just before a second signal ends the process with std::_Exit (no destructors, no
+// atexit): e.g. tacit-teleop's restore of a raw terminal. Must be async-signal-safe.
+void set_last_resort_hook(void (*hook)() noexcept);
 bool shutdown_requested();
 void request_shutdown();
 

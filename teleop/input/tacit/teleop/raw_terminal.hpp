@@ -3,10 +3,12 @@
 // path we can reach:
 //  * scope exit, exceptions included: the destructor;
 //  * exit() and returning from main: an atexit hook installed by the first RawTerminal;
-//  * a signal: the process shell calls restore_raw_terminals() from its SIGINT/SIGTERM
-//    handler (it is async-signal-safe), then exits. In raw mode Ctrl-C is not a signal but
-//    an ordinary byte (the keyboard source reads it as "quit"), so this path matters for
-//    `kill -INT`, SIGTERM from a launcher, SIGHUP.
+//  * a signal: SIGINT/SIGTERM/SIGHUP ask the process to shut down (contract::
+//    install_shutdown_handler), so the destructor runs; a second such signal ends it at once
+//    after restore_raw_terminals() (the last-resort hook tacit-teleop sets; it is
+//    async-signal-safe). In raw mode Ctrl-C is not a signal but an ordinary byte (the keyboard
+//    source reads it as "quit"), so this path matters for `kill -INT`, SIGTERM from a launcher,
+//    SIGHUP.
 // SIGKILL cannot be caught; `stty sane` repairs the terminal then.
 //
 // Only input processing is made raw (no line buffering, echo, signal keys, flow control or
