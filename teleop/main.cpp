@@ -429,7 +429,7 @@ int run_demonstrator(const Options& o, teleop::Behavior behavior) {
     // (volatile) is lost, the robot then waits 10 s and goes on without it, and the run is not
     // the same as one where it came. No reader by then: nothing drives that robot.
     if (seq == 0 && !teleop_out.wait_for_reader(kMaxWaitForRobot)) {
-      robot_unheard = true;
+      robot_unheard = !contract::shutdown_requested();  // Ctrl-C ended the wait: no error
       return;
     }
     teleop_out.write(teleop_command(o.robot, o.behavior, ++seq, t.tick(), t.stamp(), true,

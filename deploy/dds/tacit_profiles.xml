@@ -202,7 +202,9 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos></topic>
     </data_reader>
 
-    <!-- Teleop commands: reliable, a short history; the agent uses the newest. -->
+    <!-- Teleop commands: reliable, a short history; the agent uses the newest. A heartbeat
+         every 100 ms (default 3 s): readers acknowledge on heartbeats, and a trainer flushes
+         its last command (stop) before it exits. -->
     <data_writer profile_name="teleop_writer">
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -211,6 +213,7 @@
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="teleop_reader">
       <qos>

@@ -605,6 +605,24 @@ TEST_F(ArbiterTest, AHolderBlockedByAnOpponentAtItsBallPassesOnceBlockedForBlock
                         "contest_ball_m: 0.3\n");
   expect_command(off->decide(holder(10.0)), 1, 0, 0);
   expect_command(off->decide(holder(30.0)), 1, 0, 0);
+
+  // With a pass lane (pass_lane_m) and an opponent standing in it, no pass can go: the holder
+  // turns and backs off for one decision, then drops the commitment and waits again.
+  const auto laned = make("  - parallel: [{behavior: get_ball}]\n",
+                          "avoid_collision: {enabled: true, ball_cone_rad: 1.3, wall_back: 0.3, "
+                          "blocked_pass_s: 6, pass_lane_m: 0.2}\n"
+                          "contest_ball_m: 0.3\n");
+  const auto in_lane = [&](double now, Pose2 self = {0, 0, 0}) {
+    WorldBuilder b(self);
+    b.at(now).holding_ball().ball(self.position() + Vec2{0.19, 0}).teammate("r2", mate);
+    b.opponent(presser).opponent({0.0, 0.4});
+    return b.build();
+  };
+  expect_command(laned->decide(in_lane(10.0)), 1, 0, 0);
+  EXPECT_EQ(laned->decide(in_lane(16.0)).forward, -0.3);
+  const Decision facing = laned->decide(in_lane(16.5, {0, 0, 1.5}));
+  EXPECT_NE(facing.action, Action::kPass) << "passed into the opponent in the lane";
+  EXPECT_NE(facing.activations[0].bound_object, "blocked") << "still backing off, committed";
 }
 
 TEST_F(ArbiterTest, HoldingTheBallTheHolderPassesBackNoFurtherThanPassMaxBehind) {

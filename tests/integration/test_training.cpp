@@ -280,7 +280,7 @@ TEST(Training, AKeyboardWhoseRobotNeverListensExitsNonZeroAndRestoresTheTerminal
   Terminal terminal;
   ASSERT_FALSE(terminal.raw());
   auto teleop = run.teleop({"--behavior", "get_object", "--source", "keyboard", "--log",
-                            run.dir + "/g.csv", "--wait-for-robot-s", "2"},
+                            run.dir + "/g.csv", "--wait-for-robot-s", "5"},
                            terminal.slave);
   ASSERT_TRUE(run.teleop_says(*teleop, "waiting for robot r1's agent", 20s))
       << read_file(run.teleop_log());
@@ -290,7 +290,7 @@ TEST(Training, AKeyboardWhoseRobotNeverListensExitsNonZeroAndRestoresTheTerminal
   const std::string log = read_file(run.teleop_log());
   ASSERT_TRUE(code) << log;
   EXPECT_EQ(*code, 1) << log;
-  EXPECT_NE(log.find("matched within 2 s;"), std::string::npos) << log;
+  EXPECT_NE(log.find("matched within 5 s;"), std::string::npos) << log;
   EXPECT_TRUE(terminal.as_before());
 }
 
@@ -360,6 +360,8 @@ TEST(Training, AKeyboardTrainerHungUpRestoresTheTerminalAndStopsItsRobot) {
   EXPECT_FALSE(teleop->killed_by_signal()) << "SIGHUP's default action ended it";
   EXPECT_EQ(*code, 0) << read_file(run.teleop_log());
   EXPECT_TRUE(terminal.as_before()) << "the terminal was left raw";
+  const std::string log = read_file(run.teleop_log());
+  EXPECT_EQ(log.find("did not acknowledge the last (stop) command"), std::string::npos) << log;
   int taken = 0;
   teleop_in->take([&](const msg::TeleopCommand& c) {
     last = c;

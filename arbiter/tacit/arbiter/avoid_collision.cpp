@@ -148,7 +148,10 @@ std::optional<Decision> avoid_collision(const world_model::WorldModel& world,
       d.forward = -params.wall_back;
       d.activations[0].bound_object = "blocked";
       state->passing = false;
-      state->passing_blocked = d.action != Action::kPass;
+      // Committed until it passes, unless an opponent stands in the pass lane (pass_lane_m):
+      // then no pass can go, and backing off for ever would be a deadlock of its own; the
+      // wait for blocked_pass_s starts again.
+      state->passing_blocked = d.action != Action::kPass && lane_clear;
       return d;
     }
     state->passing_blocked = false;  // the ball (or the teammate) is gone

@@ -373,7 +373,11 @@ void install_shutdown_handler() {
     sigemptyset(&set);
     sigaddset(&set, SIGINT);
     sigaddset(&set, SIGTERM);
-    sigaddset(&set, SIGHUP);  // the terminal closed, or `kill -HUP`: leave cleanly as well
+    // The terminal closed, or `kill -HUP`: leave cleanly as well, unless SIGHUP is ignored
+    // (`nohup`): a blocked signal is still queued for sigwait though ignored, and a run
+    // started with nohup must outlive the session that started it.
+    struct sigaction hup {};
+    if (sigaction(SIGHUP, nullptr, &hup) == 0 && hup.sa_handler != SIG_IGN) sigaddset(&set, SIGHUP);
     pthread_sigmask(SIG_BLOCK, &set, nullptr);
     std::thread([set]() mutable {
       int sig = 0;
