@@ -496,6 +496,92 @@ TEST(ParticleFilterPredict, GoalMouthsAreOpen) {
               field.half_length() + field.goal_depth_m - pf.params().wall_clearance_m, 0.01);
 }
 
+// Play goes on: a holder's cloud spread over the end of the field, where many particles put
+// its ball in the goal. With the constraint those lose their weight; off (weight 1) they
+// keep it.
+TEST(ParticleFilterBallInPlay, AHeldBallIsNotInTheGoal) {
+  const FieldModel field = FieldModel::standard();
+  const Vec2 nose{0.19, 0.0};
+  const Pose2 mouth{0.92, -0.05, 0.1};  // its ball at x 1.11: a goal
+  ParticleFilterParams on = params_with_seed(26);
+  on.ball_in_play_weight = 0.01;
+  ParticleFilterParams off = params_with_seed(26);
+  // The mouth's cloud: every particle puts the ball in the goal. Alone, nothing to choose
+  // from: the constraint leaves it (the sighting, not the pose, would be off).
+  ParticleFilter only_mouth(field, on);
+  only_mouth.reset_around(mouth, 0.01, 0.02);
+  only_mouth.constrain_ball(nose);
+  EXPECT_NEAR(only_mouth.estimate().pose.x, mouth.x, 0.01);
+  // A cloud spread over the end of the field: with the constraint, no particle that keeps
+  // its weight has the ball in a goal or through a wall.
+  for (const ParticleFilterParams& p : {on, off}) {
+    ParticleFilter pf(field, p);
+    pf.reset_around({0.85, -0.2, 0.3}, 0.12, 0.6);
+    pf.constrain_ball(nose);
+    double in_goal_weight = 0;
+    for (int i = 0; i < pf.size(); ++i) {
+      const Pose2 q{pf.xs()[i], pf.ys()[i], pf.thetas()[i]};
+      const Vec2 b = q.to_world(nose);
+      const bool in_goal = std::abs(b.y) <= 0.5 * field.goal_width_m &&
+                           b.x > field.half_length() + p.ball_radius_m + p.ball_in_play_margin_m;
+      if (in_goal) in_goal_weight += pf.weights()[i];
+    }
+    if (p.ball_in_play_weight < 1) {
+      EXPECT_LT(in_goal_weight, 0.01);
+    } else {
+      EXPECT_GT(in_goal_weight, 0.1);  // the spread does put many balls in the goal
+    }
+  }
+  // Over time, with the cloud fed no landmark: the corner's hypothesis outweighs the mouth's.
+  ParticleFilter pf(field, on);
+  pf.reset_around({0.86, -0.2, 0.3}, 0.08, 0.4);
+  for (int k = 0; k < 10; ++k) {
+    pf.predict({0.0, 0.0, 0.0}, false);
+    pf.constrain_ball(nose);
+  }
+  const PoseEstimateWithCovariance e = pf.estimate();
+  const Vec2 ball = e.pose.to_world(nose);
+  EXPECT_FALSE(std::abs(ball.y) <= 0.5 * field.goal_width_m &&
+               ball.x > field.half_length() + on.ball_radius_m + on.ball_in_play_margin_m)
+      << "estimate " << e.pose.x << " " << e.pose.y << " " << e.pose.theta;
+}
+
+// A ball seen with a tolerance: a particle is only weighed down beyond it. The cloud is
+// spread along x beside the mouth, facing the end wall, the ball seen 0.3 m ahead.
+TEST(ParticleFilterBallInPlay, OnlyBeyondTheTolerance) {
+  const FieldModel field = FieldModel::standard();
+  ParticleFilterParams p = params_with_seed(27);
+  p.ball_in_play_weight = 0.0;
+  const Vec2 seen{0.3, 0.0};
+  auto weight_through_wall = [&](double tolerance) {
+    ParticleFilter pf(field, p);
+    pf.reset_around({0.72, 0.5, 0.0}, 0.05, 0.0);
+    pf.constrain_ball(seen, tolerance);
+    double w = 0;
+    for (int i = 0; i < pf.size(); ++i) {
+      if (pf.xs()[i] + seen.x > field.half_length() + p.ball_in_play_margin_m + tolerance) {
+        w += pf.weights()[i];
+      }
+    }
+    EXPECT_TRUE(pf.weights().isFinite().all());
+    return std::pair{w, pf.estimate().pose.x};
+  };
+  const auto [tight_w, tight_x] = weight_through_wall(0.0);
+  EXPECT_LT(tight_w, 1e-6);
+  EXPECT_LT(tight_x, 0.72 - 0.02);  // the cloud's far half is gone
+  const auto [loose_w, loose_x] = weight_through_wall(0.3);
+  EXPECT_NEAR(loose_x, 0.72, 0.01);  // nothing is beyond 0.3 m: nothing changes
+  (void)loose_w;
+  ParticleFilter pf(field, p);
+  pf.reset_around({0.72, 0.5, 0.0}, 0.05, 0.0);
+  for (const Vec2 bad : {Vec2{std::numeric_limits<double>::quiet_NaN(), 0.0},
+                         Vec2{0.0, std::numeric_limits<double>::infinity()}}) {
+    pf.constrain_ball(bad);
+    EXPECT_TRUE(pf.weights().isFinite().all());
+    EXPECT_NEAR(pf.estimate().pose.x, 0.72, 0.01);
+  }
+}
+
 // --- 5. configuration -------------------------------------------------------------------------
 
 TEST(ParticleFilterParams, FromConfigAcceptsValidMap) {
@@ -510,6 +596,9 @@ odom_slip_fraction: 0.5
 odom_slip_min_scale: -1
 confine_to_field: false
 wall_clearance_m: 0.12
+ball_in_play_weight: 0.05
+ball_in_play_margin_m: 0.02
+ball_radius_m: 0.05
 seed: 99
 )",
                                                   "pf.yaml");
@@ -524,6 +613,9 @@ seed: 99
   EXPECT_DOUBLE_EQ(p.odom_slip_min_scale, -1.0);
   EXPECT_FALSE(p.confine_to_field);
   EXPECT_DOUBLE_EQ(p.wall_clearance_m, 0.12);
+  EXPECT_DOUBLE_EQ(p.ball_in_play_weight, 0.05);
+  EXPECT_DOUBLE_EQ(p.ball_in_play_margin_m, 0.02);
+  EXPECT_DOUBLE_EQ(p.ball_radius_m, 0.05);
   EXPECT_EQ(p.seed, 99u);
   // Keys left out keep their defaults.
   const ParticleFilterParams d;
@@ -564,6 +656,9 @@ TEST(ParticleFilterParams, FromConfigRejectsBadValues) {
   expect_rejected("odom_slip_min_scale: -2\n", "odom_slip_min_scale");
   expect_rejected("wall_clearance_m: -0.1\n", "wall_clearance_m");
   expect_rejected("confine_to_field: maybe\n", "confine_to_field");
+  expect_rejected("ball_in_play_weight: 1.5\n", "ball_in_play_weight");
+  expect_rejected("ball_in_play_margin_m: -0.01\n", "ball_in_play_margin_m");
+  expect_rejected("ball_radius_m: 0.6\n", "ball_radius_m");
 }
 
 TEST(ParticleFilterParams, FromConfigRejectsUnknownKey) {

@@ -99,9 +99,18 @@ bool AgentCore::contact_plausible() const {
   return false;
 }
 
+void AgentCore::constrain_ball(const Perception& perception) {
+  const auto& p = config_.localization;
+  if (!(p.ball_in_play_weight < 1.0)) return;
+  // Held, the ball is at the nose. (A ball seen further off was tried too: its sighting's
+  // error needs a tolerance that leaves the constraint little to exclude; no gain measured.)
+  if (perception.holding_ball) filter_.constrain_ball({world_model::kHeldBallAhead_m, 0.0});
+}
+
 arbiter::Decision AgentCore::step(const Perception& perception) {
   filter_.predict(perception.odometry, contact_plausible());
   filter_.correct(perception.landmarks);
+  constrain_ball(perception);
   estimate_ = filter_.estimate();
   const double sigma =
       std::sqrt(std::max(0.0, estimate_.covariance(0, 0) + estimate_.covariance(1, 1)));

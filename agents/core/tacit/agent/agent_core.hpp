@@ -77,6 +77,8 @@ class AgentCore {
  private:
   // Whether this period's odometry may be a blocked walker's (localization.odom_slip_*).
   bool contact_plausible() const;
+  // Play goes on: the held ball is on the field and not in a goal (localization.ball_in_play_*).
+  void constrain_ball(const Perception& perception);
 
   std::string robot_id_;
   AgentConfig config_;

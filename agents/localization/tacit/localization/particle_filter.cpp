@@ -65,6 +65,9 @@ ParticleFilterParams ParticleFilterParams::from_config(const ConfigNode& node) {
                     "odom_slip_wall_m",
                     "confine_to_field",
                     "wall_clearance_m",
+                    "ball_in_play_weight",
+                    "ball_in_play_margin_m",
+                    "ball_radius_m",
                     "seed"});
   ParticleFilterParams p;
   const double n = node.number_or("num_particles", p.num_particles, 10, 100000);
@@ -97,6 +100,9 @@ ParticleFilterParams ParticleFilterParams::from_config(const ConfigNode& node) {
   p.odom_slip_wall_m = node.number_or("odom_slip_wall_m", p.odom_slip_wall_m, 0, 5);
   p.confine_to_field = node.get_or<bool>("confine_to_field", p.confine_to_field);
   p.wall_clearance_m = node.number_or("wall_clearance_m", p.wall_clearance_m, 0, 0.5);
+  p.ball_in_play_weight = node.number_or("ball_in_play_weight", p.ball_in_play_weight, 0, 1);
+  p.ball_in_play_margin_m = node.number_or("ball_in_play_margin_m", p.ball_in_play_margin_m, 0, 1);
+  p.ball_radius_m = node.number_or("ball_radius_m", p.ball_radius_m, 0, 0.5);
   p.seed = node.get_or<std::uint64_t>("seed", p.seed);
   return p;
 }
@@ -403,6 +409,49 @@ void ParticleFilter::resample(int num_injected, float log_mean_likelihood,
   const float sum = w_.sum();
   log_w_ -= top + std::log(sum);
   w_ *= 1.0f / sum;
+}
+
+// ---------------------------------------------------------------------------------------
+// Play goes on: the ball is on the field and not in a goal
+
+void ParticleFilter::constrain_ball(const Vec2& ball, double tolerance_m) {
+  const int n = size();
+  if (n == 0 || !(params_.ball_in_play_weight < 1.0)) return;
+  if (!std::isfinite(ball.x) || !std::isfinite(ball.y) || ball.norm() > kMaxRange) return;
+  const double tol = params_.ball_in_play_margin_m + (tolerance_m > 0 ? tolerance_m : 0.0);
+  if (!std::isfinite(tol)) return;
+  // The ball's centre in the world for every particle (lx_, ly_ as scratch).
+  const float bx = static_cast<float>(ball.x), by = static_cast<float>(ball.y);
+  cos_ = theta_.cos();
+  sin_ = theta_.sin();
+  lx_ = (x_ + cos_ * bx - sin_ * by).abs();
+  ly_ = (y_ + sin_ * bx + cos_ * by).abs();
+  // Allowed: inside the walls, or inside a mouth up to the referee's goal line.
+  const float wall_x = static_cast<float>(field_.half_length() + tol);
+  const float wall_y = static_cast<float>(field_.half_width() + tol);
+  const float goal_x = static_cast<float>(field_.half_length() + params_.ball_radius_m + tol);
+  const float mouth = static_cast<float>(0.5 * field_.goal_width_m + tol);
+  const auto allowed_x =
+      (ly_ <= mouth)
+          .select(Eigen::ArrayXf::Constant(n, goal_x), Eigen::ArrayXf::Constant(n, wall_x));
+  const auto out = (ly_ > wall_y) || (lx_ > allowed_x);
+  // (A weight of 0 counts as e^-80: the particle is dropped at the next resampling.)
+  const float penalty =
+      static_cast<float>(std::max(-80.0, std::log(std::max(params_.ball_in_play_weight, 1e-300))));
+  loglik_ = out.select(Eigen::ArrayXf::Constant(n, penalty), Eigen::ArrayXf::Zero(n));
+  if (loglik_.minCoeff() == 0.0f) {
+    // Every particle keeps the ball in play: nothing to weigh.
+    return;
+  }
+  if (loglik_.maxCoeff() < 0.0f) return;  // none does: the sighting, not the pose, is off
+  log_w_ += loglik_;
+  const float top = log_w_.maxCoeff();
+  w_ = (log_w_ - top).exp();
+  const float sum = w_.sum();
+  log_w_ -= top + std::log(sum);
+  w_ *= 1.0f / sum;
+  const float ess = 1.0f / w_.square().sum();
+  if (ess < static_cast<float>(params_.resample_ess_fraction * n)) resample(0, 0.0f, {});
 }
 
 // ---------------------------------------------------------------------------------------

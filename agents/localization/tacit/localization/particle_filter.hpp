@@ -49,6 +49,18 @@ struct ParticleFilterParams {
   // walks on through the wall (metres off the field after seconds).
   bool confine_to_field = true;
   double wall_clearance_m = 0.09;
+  // Play goes on (constrain_ball): while an episode runs the ball is on the field and not in a
+  // goal; the referee would have stopped play otherwise. A particle that, with the robot's own
+  // ball sighting, puts the ball's centre more than ball_in_play_margin_m (plus the sighting's
+  // own uncertainty) through a wall, or further than ball_radius_m (the referee's goal) plus
+  // that margin past a goal line inside the mouth, is impossible: its weight is multiplied by
+  // ball_in_play_weight (1: off). Meant for a pinned ball holder whose cloud slides along the
+  // end wall into the open mouth (odometry of walking that goes nowhere, no landmark in view):
+  // there its ball would be in the goal. (Test 2 attackers, 0.05: the holders' error in the
+  // goal corners is unchanged, in the open field it is lower; see deploy/agents.)
+  double ball_in_play_weight = 1.0;
+  double ball_in_play_margin_m = 0.03;
+  double ball_radius_m = 0.04;
   std::uint64_t seed = 1;  // RNG seed (runs are reproducible)
 
   // Reads `node` (every key optional); throws ConfigError naming file, line and key.
@@ -83,6 +95,12 @@ class ParticleFilter {
   // drops (kidnap), and resamples when the weights degenerate. No-op when empty.
   // Observations of unknown landmark ids or non-finite values are ignored.
   void correct(std::span<const LandmarkObservation> observations);
+
+  // Play goes on (ball_in_play_weight < 1): weighs down the particles that put the ball,
+  // seen at `ball` (robot frame; a held ball at the nose), outside the field or in a goal,
+  // allowing tolerance_m of error in the sighting on top of ball_in_play_margin_m. Resamples
+  // when the weights degenerate. No-op when off, empty, or the sighting is not finite.
+  void constrain_ball(const Vec2& ball, double tolerance_m = 0.0);
 
   PoseEstimateWithCovariance estimate() const;
 

@@ -94,7 +94,7 @@ void WorldModel::expire(double now_s) {
   if (ball_ && now_s_ - ball_->stamp_s > params_.ball_forget_s && !holding_ball_) ball_.reset();
   if (holding_ball_) {
     // Held: the ball is at our nose, whatever the camera says.
-    ball_ = BallBelief{self_pose_.to_world({0.19, 0.0}), now_s_, true};
+    ball_ = BallBelief{self_pose_.to_world({kHeldBallAhead_m, 0.0}), now_s_, true};
   }
   std::erase_if(teammates_,
                 [&](const Teammate& t) { return now_s_ - t.stamp_s > params_.teammate_timeout_s; });

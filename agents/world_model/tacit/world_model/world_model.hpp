@@ -14,6 +14,9 @@
 
 namespace tacit::world_model {
 
+// Where a held ball is, ahead of the holder's centre (m): at its nose.
+constexpr double kHeldBallAhead_m = 0.19;
+
 struct WorldModelParams {
   double ball_forget_s = 4.0;       // a ball not seen for this long is unknown
   double teammate_timeout_s = 1.0;  // a teammate not heard from for this long is gone
