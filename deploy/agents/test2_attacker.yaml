@@ -51,3 +51,7 @@ layers:
       - {behavior: get_goal, when: "has_ball and goal_within(1.0)", weight: 10}
 avoid_collision: {enabled: true, ball_cone_rad: 1.3, wall_clearance_m: 0.05, wall_back: 0.3, wall_pass: true, contest_cone_rad: 0.6}
 contest_ball_m: 0.3
+# Play goes on (localization.ball_in_play_weight): holding the ball, a particle that puts the
+# ball at its nose in a goal or through a wall is impossible while the episode runs, and is
+# weighed down to 0.05 (agents/localization particle_filter.hpp).
+localization: {ball_in_play_weight: 0.05}
