@@ -10,6 +10,7 @@
 #include <map>
 
 #include "tacit/agent/agent_core.hpp"
+#include "tacit/contract/cli.hpp"
 #include "tacit/contract/dds.hpp"
 #include "tacit/contract/shell.hpp"
 #include "tacit/perception/detector.hpp"
@@ -689,8 +690,8 @@ int main(int argc, char** argv) {
   app.add_option("--config", config, "agent configuration YAML")->required();
   app.add_option("--colour-table", colour_table,
                  "colour table YAML for camera images (default: the shipped one)");
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error");
-  CLI11_PARSE(app, argc, argv);
+  tacit::contract::cli::add_log_level(app, log_level);
+  if (auto status = tacit::contract::cli::parse(app, argc, argv, "tacit-agent")) return *status;
   tacit::contract::shell::start_logging(log_level, "agent " + robot);
 
   if (!tacit::contract::valid_robot_id(robot)) {

@@ -11,6 +11,7 @@
 #include <optional>
 #include <thread>
 
+#include "tacit/contract/cli.hpp"
 #include "tacit/contract/dds.hpp"
 #include "tacit/contract/shell.hpp"
 #include "tacit/sim/scenario.hpp"
@@ -538,8 +539,8 @@ int main(int argc, char** argv) {
                "print 'id team config' for each robot and exit (used by deploy/tacit launch)");
   app.add_flag("--print-secure", print_secure,
                "print 'true' if the scenario turns DDS Security on, else 'false', and exit");
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error");
-  CLI11_PARSE(app, argc, argv);
+  tacit::contract::cli::add_log_level(app, log_level);
+  if (auto status = tacit::contract::cli::parse(app, argc, argv, "tacit-sim")) return *status;
   start_logging(log_level, "sim");
 
   return run_reporting_errors("tacit-sim", [&] {

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "tacit/config.hpp"
+#include "tacit/contract/cli.hpp"
 #include "tacit/contract/dds.hpp"
 #include "tacit/contract/shell.hpp"
 #include "tacit/teleop/belief_by_tick.hpp"
@@ -516,20 +517,28 @@ int main(int argc, char** argv) {
   app.add_option("--behavior", o.behavior,
                  "get_object, avoid_object, go_sideline, move_in_parallel or defend_object")
       ->required();
-  app.add_option("--source", o.source, "demonstrator (scripted trainer), joystick or keyboard")
-      ->check(CLI::IsMember({"demonstrator", "joystick", "keyboard"}));
+  app.add_option("--source", o.source,
+                 "demonstrator (scripted trainer), joystick or keyboard (w/s forward/back, a/d "
+                 "strafe left/right, q/e turn left/right, space stop, k kick, p pass, t "
+                 "training on/off, x quit)")
+      ->check(CLI::IsMember({"demonstrator", "joystick", "keyboard"}))
+      ->capture_default_str();
   app.add_option("--log", o.log_path, "training log to append to (default logs/<behavior>.csv)");
   app.add_option("--duration-s", o.duration_s, "demonstrator: sim seconds of training")
-      ->check(CLI::Range(1.0, 36000.0));
-  app.add_option("--seed", o.seed, "demonstrator: seed of its noise and of the run starts");
+      ->check(CLI::Range(1.0, 36000.0))
+      ->capture_default_str();
+  app.add_option("--seed", o.seed, "demonstrator: seed of its noise and of the run starts")
+      ->capture_default_str();
   app.add_option("--wait-for-sim-s", o.wait_for_sim_s,
                  "demonstrator: give up (exit 1) if no episode has started after this many "
                  "seconds")
-      ->check(CLI::Range(0.1, 3600.0));
+      ->check(CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
   app.add_option("--wait-for-robot-s", o.wait_for_robot_s,
                  "joystick, keyboard: give up (exit 1) if the robot's agent has not listened "
                  "after this many seconds")
-      ->check(CLI::Range(0.1, 3600.0));
+      ->check(CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
   app.add_flag("--play", o.play,
                "demonstrator: play in the episodes another tool runs (e.g. tacit-eval, to measure "
                "the trainer itself), never resetting or stopping the sim; ends when the sim has "
@@ -538,11 +547,13 @@ int main(int argc, char** argv) {
                  "demonstrator: acts on the sim's truth, or on the robot's own belief (from its "
                  "training samples: pose estimate and the opponent it knows of) for all of it, "
                  "for its pose only or for the opponent only")
-      ->check(CLI::IsMember({"truth", "belief", "belief_pose", "belief_opponent"}));
-  app.add_option("--device", o.device, "joystick: the device (or a FIFO of js_event records)");
+      ->check(CLI::IsMember({"truth", "belief", "belief_pose", "belief_opponent"}))
+      ->capture_default_str();
+  app.add_option("--device", o.device, "joystick: the device (or a FIFO of js_event records)")
+      ->capture_default_str();
   app.add_option("--joystick-config", o.joystick_config, "joystick: axis map YAML");
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error");
-  CLI11_PARSE(app, argc, argv);
+  tacit::contract::cli::add_log_level(app, log_level);
+  if (auto status = tacit::contract::cli::parse(app, argc, argv, "tacit-teleop")) return *status;
   tacit::contract::shell::start_logging(log_level, "teleop " + o.robot);
 
   if (!tacit::contract::valid_robot_id(o.robot)) {

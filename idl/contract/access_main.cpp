@@ -8,6 +8,7 @@
 
 #include "tacit/config.hpp"
 #include "tacit/contract/access.hpp"
+#include "tacit/contract/cli.hpp"
 #include "tacit/contract/topics.hpp"
 
 namespace {
@@ -46,7 +47,7 @@ int main(int argc, char** argv) {
   permissions->add_option("--not-after", not_after, "YYYY-MM-DDTHH:MM:SS (UTC)")->required();
   auto* grants = app.add_subcommand("grants", "print an identity's grant, one topic a line");
   grants->add_option("--identity", identity)->required();
-  CLI11_PARSE(app, argc, argv);
+  if (auto status = tacit::contract::cli::parse(app, argc, argv, "tacit-access")) return *status;
 
   for (const auto& r : robots) {
     if (!valid_robot_id(r)) {

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "tacit/contract/cli.hpp"
 #include "tacit/contract/dds.hpp"
 #include "tacit/contract/shell.hpp"
 #include "tacit/eval/judges.hpp"
@@ -322,8 +323,8 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "directory for report.json and episodes.csv");
   app.add_option("--episode-wall-timeout-s", timeout_s, "give up on an episode after this");
   app.add_option("--trace", trace, "write every truth frame to this CSV (where everything was)");
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error");
-  CLI11_PARSE(app, argc, argv);
+  tacit::contract::cli::add_log_level(app, log_level);
+  if (auto status = tacit::contract::cli::parse(app, argc, argv, "tacit-eval")) return *status;
   start_logging(log_level, "eval");
   return run_reporting_errors("tacit-eval", [&] {
     return run(scenario, episodes, static_cast<std::uint64_t>(seed), given_seeds, out, timeout_s,

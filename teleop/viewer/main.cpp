@@ -27,6 +27,7 @@
 #include <thread>
 
 #include "tacit/config.hpp"
+#include "tacit/contract/cli.hpp"
 #include "tacit/contract/dds.hpp"
 #include "tacit/contract/shell.hpp"
 #include "tacit/viewer/camera_view.hpp"
@@ -615,16 +616,8 @@ int main(int argc, char** argv) {
   app.add_option("--camera", o.camera,
                  "also show this robot's camera image with its detections (sensing: camera)");
   app.add_option("--colour-table", o.colour_table, "colour table YAML for --camera");
-  app.add_option("--log-level", o.log_level, "trace, debug, info, warn, error")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::Success& e) {
-    return app.exit(e);  // --help
-  } catch (const CLI::ParseError& e) {
-    fmt::print(stderr, "tacit-viewer: {} (see --help)\n", e.what());
-    return tacit::kExitBadInput;
-  }
+  tacit::contract::cli::add_log_level(app, o.log_level);
+  if (auto status = tacit::contract::cli::parse(app, argc, argv, "tacit-viewer")) return *status;
   if (!o.camera.empty() && !tacit::contract::valid_robot_id(o.camera)) {
     fmt::print(stderr, "tacit-viewer: --camera '{}': must match [a-z0-9_]{{1,16}}\n", o.camera);
     return tacit::kExitBadInput;

@@ -248,6 +248,39 @@ TEST(Eval, ReportsSeededEpisodesWithoutRestartingProcesses) {
   EXPECT_EQ(processes_left_with_env(run.domain_entry()), "") << "a process outlived the eval";
 }
 
+// Every process shell: a misspelt flag, or a --log-level spdlog does not know (it silently
+// turned logging off), is one line "<program>: ... (see --help)" and exit 2.
+TEST(Shells, AMisspeltFlagOrAnUnknownLogLevelIsOneLineAndExitTwo) {
+  LaunchRun run;
+  const std::string scenario = deploy_dir() + "/scenarios/smoke3.yaml";
+  const std::string config = deploy_dir() + "/agents/placeholder_attacker.yaml";
+  const std::vector<std::vector<std::string>> shells = {
+      {"tacit-sim", "--scenario", scenario},
+      {"tacit-eval", "--scenario", scenario},
+      {"tacit-agent", "--robot", "r1", "--team", "blue", "--config", config},
+      {"tacit-teleop", "--robot", "r1", "--behavior", "get_object"},
+      {"tacit-viewer", "--headless"},
+  };
+  int k = 0;
+  for (const auto& shell : shells) {
+    for (const std::vector<std::string>& bad :
+         {std::vector<std::string>{"--log-levl", "warn"}, {"--log-level", "verbose"}}) {
+      std::vector<std::string> argv = {build_dir() + "/bin/" + shell[0]};
+      argv.insert(argv.end(), shell.begin() + 1, shell.end());
+      argv.insert(argv.end(), bad.begin(), bad.end());
+      const std::string log = run.dir + "/shell" + std::to_string(k++) + ".log";
+      ChildProcess p(argv, run.env(), log);
+      const auto code = p.wait_for(30s);
+      ASSERT_TRUE(code) << shell[0] << " " << bad[0] << " did not exit";
+      const std::string out = read_file(log);
+      EXPECT_EQ(*code, 2) << shell[0] << " " << bad[0] << "\n" << out;
+      EXPECT_EQ(out.rfind(shell[0] + ": ", 0), 0u) << out;
+      EXPECT_NE(out.find(bad[1] == "warn" ? "--log-levl" : "verbose"), std::string::npos) << out;
+      EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+    }
+  }
+}
+
 TEST(Agent, BadConfigAndFlagsExitTwo) {
   LaunchRun run;
   const std::string bin = build_dir() + "/bin/tacit-agent";
