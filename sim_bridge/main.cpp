@@ -571,11 +571,15 @@ int main(int argc, char** argv) {
     const auto results = bridge.run(n, s);
     int goals = 0;
     for (const auto& r : results) goals += r.outcome == tacit::sim::EpisodeOutcome::kGoalFor;
-    fmt::print(
-        "episodes={} goals={} sim_s={:.1f} wall_s={:.2f} realtime_factor={:.1f} "
-        "pose_error_cm={:.1f} heading_error_deg={:.1f}\n",
-        results.size(), goals, bridge.sim_seconds(), bridge.wall_seconds(),
-        bridge.realtime_factor(), bridge.pose_error_cm_mean(), bridge.heading_error_deg_mean());
+    // The localisation errors only when measured (--score-localisation): a -1.0 read as a figure.
+    std::string localisation;
+    if (bridge.pose_samples() > 0) {
+      localisation = fmt::format(" pose_error_cm={:.1f} heading_error_deg={:.1f}",
+                                 bridge.pose_error_cm_mean(), bridge.heading_error_deg_mean());
+    }
+    fmt::print("episodes={} goals={} sim_s={:.1f} wall_s={:.2f} realtime_factor={:.1f}{}\n",
+               results.size(), goals, bridge.sim_seconds(), bridge.wall_seconds(),
+               bridge.realtime_factor(), localisation);
     if (!report.empty()) write_report(report, scenario, results, bridge);
     // Let reliable, transient-local 'finished' reach every agent before we go (on a lossy
     // link that may take a few resends).

@@ -186,6 +186,21 @@ TEST(Launch, BadScenarioIsOneClearLineAndExitTwo) {
   EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
 }
 
+// The sim's summary line names the localisation errors only when they were measured
+// (--score-localisation): "pose_error_cm=-1.0" read as a figure.
+TEST(Launch, TheSummaryLineHasNoLocalisationErrorsThatWereNotMeasured) {
+  LaunchRun run;
+  auto launch = run.launch("smoke3.yaml", {"--log-level", "warn"});
+  const auto code = launch->wait_for(120s);
+  ASSERT_TRUE(code) << run.log();
+  ASSERT_EQ(*code, 0) << run.log();
+  const std::string out = run.log();
+  const auto line = out.find("episodes=1 goals=");
+  ASSERT_NE(line, std::string::npos) << out;
+  EXPECT_EQ(out.find("pose_error_cm", line), std::string::npos) << out;
+  EXPECT_EQ(out.find("heading_error_deg", line), std::string::npos) << out;
+}
+
 // Runs one behaviour-alone scenario through the launcher and returns its report's episode
 // and goal counts (a goal: the scenario's objective reached).
 struct Counts {
