@@ -140,6 +140,11 @@ int run(const std::string& scenario_path, int episodes, std::uint64_t seed,
     game->take([&](const msg::GameState& g) { ready |= g.phase() == msg::PHASE_WAITING; });
     truth->take([](const msg::SimTruth&) {});
   }
+  if (!ready && contract::shutdown_requested()) {
+    // Stopped before any episode: deploy/tacit does so when the launch failed, and says why.
+    spdlog::debug("stopped by a signal before the sim bridge was ready");
+    return 1;
+  }
   if (!ready) {
     fmt::print(stderr,
                "tacit-eval: the sim bridge never became ready (is it running with "

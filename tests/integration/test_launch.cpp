@@ -186,6 +186,21 @@ TEST(Launch, BadScenarioIsOneClearLineAndExitTwo) {
   EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
 }
 
+// A misspelt flag is the sim's one line and exit 2 before any agent starts (it was CLI11's two
+// lines, exit 109, after three agents had started and were stopped again).
+TEST(Launch, AMisspeltFlagIsOneLineAndExitTwoBeforeAnythingStarts) {
+  LaunchRun run;
+  auto launch = run.launch("smoke3.yaml", {"--log-levl", "warn"});
+  const auto code = launch->wait_for(30s);
+  ASSERT_TRUE(code);
+  EXPECT_EQ(*code, 2) << run.log();
+  const std::string out = run.log();
+  EXPECT_EQ(out.rfind("tacit-sim: ", 0), 0u) << out;
+  EXPECT_NE(out.find("--log-levl"), std::string::npos) << out;
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+  EXPECT_EQ(out.find("agent r1"), std::string::npos) << "an agent started\n" << out;
+}
+
 // The sim's summary line names the localisation errors only when they were measured
 // (--score-localisation): "pose_error_cm=-1.0" read as a figure.
 TEST(Launch, TheSummaryLineHasNoLocalisationErrorsThatWereNotMeasured) {
@@ -261,6 +276,45 @@ TEST(Eval, ReportsSeededEpisodesWithoutRestartingProcesses) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << csv;  // header + 3 episodes
   EXPECT_NE(read_file(out + "/report.json").find("\"episodes\": 3"), std::string::npos);
   EXPECT_EQ(processes_left_with_env(run.domain_entry()), "") << "a process outlived the eval";
+}
+
+// An agent refusing its configuration ends `deploy/tacit eval` at once: exit 2 and one line
+// with the agent's reason (it was a minute's wait for the sim, then "the sim bridge never
+// became ready (is it running with --controlled ...?)", exit 1, the reason in launch.log).
+TEST(Eval, AnAgentRefusingItsConfigEndsTheEvalAtOnceWithItsReason) {
+  LaunchRun run;
+  std::string scenario = read_file(deploy_dir() + "/scenarios/smoke3.yaml");
+  const std::string config = "agents/placeholder_defender.yaml";
+  const std::string missing = run.dir + "/no_such_agent.yaml";
+  scenario.replace(scenario.find(config), config.size(), missing);
+  const std::string path = run.dir + "/bad_agent.yaml";
+  std::ofstream(path) << scenario;
+  const auto start = std::chrono::steady_clock::now();
+  ChildProcess eval(
+      {deploy_dir() + "/tacit", "eval", path, "--episodes", "2", "--out", run.dir + "/eval"},
+      run.env(), run.dir + "/eval.log");
+  const auto code = eval.wait_for(50s);
+  ASSERT_TRUE(code) << "eval still waiting after 50 s\n" << read_file(run.dir + "/eval.log");
+  EXPECT_EQ(*code, 2) << read_file(run.dir + "/eval.log");
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 30s);
+  const std::string out = read_file(run.dir + "/eval.log");
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+  EXPECT_EQ(out.rfind("tacit: eval: the run failed: tacit-agent: ", 0), 0u) << out;
+  EXPECT_NE(out.find(missing + ": no such file"), std::string::npos) << out;
+  EXPECT_EQ(processes_left_with_env(run.domain_entry()), "") << "a process outlived the eval";
+}
+
+// deploy/tacit with an unknown command: one line naming it and exit 2 (it printed the whole
+// usage, 40 lines, on stderr).
+TEST(Front, AnUnknownCommandIsOneLineAndExitTwo) {
+  LaunchRun run;
+  ChildProcess p({deploy_dir() + "/tacit", "evall"}, run.env(), run.dir + "/front.log");
+  const auto code = p.wait_for(30s);
+  ASSERT_TRUE(code);
+  EXPECT_EQ(*code, 2);
+  const std::string out = read_file(run.dir + "/front.log");
+  EXPECT_EQ(out.rfind("tacit: unknown command 'evall'", 0), 0u) << out;
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
 }
 
 // Every process shell: a misspelt flag, or a --log-level spdlog does not know (it silently
