@@ -114,6 +114,31 @@ TEST_F(CasebaseCli, BuildStatsShowReview) {
   EXPECT_EQ(reviewed.count(cbr::ReviewFlag::kConflictUnreviewed), 0u);
 }
 
+// show and stats are read by a person: numbers at most 3 decimals (the file keeps every digit,
+// and angles stored in degrees read -1.1899999999999977), actions by name.
+TEST_F(CasebaseCli, ShowAndStatsPrintNumbersAPersonReads) {
+  const std::string cb = dir_.file("cb.csv");
+  std::ofstream(cb) << "# tacit case-base v1\n# behavior: get_object\n"
+                       "# input: O_rho unit=cm angle=no scale=10\n"
+                       "# input: O_theta unit=deg angle=yes scale=1\n"
+                       "# thresholds: input=5 output=0.25 null_epsilon=0.05\n"
+                       "# counts: raw=2 filtered=2 clustered=2 conflicts=0\n"
+                       "# reviewed: kept=0 dropped=0\n"
+                       "id,O_rho,O_theta,forward,strafe,turn,action,review,conflicts_with\n"
+                       "1,117.92,-1.1899999999999977,0.814,0,0.35,0,ok,-\n"
+                       "2,19,58.52000000000001,1,0,-0.0001,1,ok,-\n";
+  CliResult r = run("show " + cb);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.find("0000"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("9999"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("-0 "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("117.92        -1.19    0.814"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("58.52        1       0     0    kick"), std::string::npos) << r.out;
+  r = run("stats " + cb);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("input O_theta: -1.19 .. 58.52 deg"), std::string::npos) << r.out;
+}
+
 TEST_F(CasebaseCli, BuildOptionsReachTheFile) {
   const std::string log = dir_.file("get.csv");
   testing::write_get_object_log(log, 60);
