@@ -142,15 +142,6 @@ int run_review(const std::string& path, const std::string& policy_name) {
   return 0;
 }
 
-// A number for a person to read: at most 3 decimals, no trailing zeros. The file keeps every
-// digit (cbr::format_number); angles stored in degrees read -1.1899999999999977 there.
-std::string display_number(double v) {
-  std::string s = fmt::format("{:.3f}", v);
-  s.erase(s.find_last_not_of('0') + 1);
-  if (s.back() == '.') s.pop_back();
-  return s == "-0" ? "0" : s;
-}
-
 void print_counts(const cbr::CaseBase& cb) {
   fmt::print("behavior: {}\n", cbr::behavior_name(cb.behavior));
   fmt::print("raw: {}\nafter filtering: {}\nafter clustering: {}\nconflicts: {}\n", cb.counts.raw,
@@ -169,9 +160,9 @@ int run_stats(const std::string& path) {
   const auto ranges = cbr::input_ranges(cb);
   for (std::size_t k = 0; k < cb.inputs.size(); ++k) {
     const auto& in = cb.inputs[k];
-    fmt::print("input {}: {} .. {} {}{} (scale {})\n", in.name, display_number(ranges[k].min),
-               display_number(ranges[k].max), in.unit, in.angle ? ", angle" : "",
-               display_number(in.scale));
+    fmt::print("input {}: {} .. {} {}{} (scale {})\n", in.name, cbr::display_number(ranges[k].min),
+               cbr::display_number(ranges[k].max), in.unit, in.angle ? ", angle" : "",
+               cbr::display_number(in.scale));
   }
   for (const auto& p : cb.provenance) fmt::print("log: {}\n", p);
   return 0;
@@ -188,10 +179,10 @@ int run_show(const std::string& path) {
   std::vector<std::vector<std::string>> rows = {header};
   for (const auto& c : cb.cases) {
     std::vector<std::string> row = {std::to_string(c.id)};
-    for (std::size_t k = 0; k < c.inputs.size; ++k) row.push_back(display_number(c.inputs[k]));
-    row.push_back(display_number(c.output.forward));
-    row.push_back(display_number(c.output.strafe));
-    row.push_back(display_number(c.output.turn));
+    for (std::size_t k = 0; k < c.inputs.size; ++k) row.push_back(cbr::display_number(c.inputs[k]));
+    row.push_back(cbr::display_number(c.output.forward));
+    row.push_back(cbr::display_number(c.output.strafe));
+    row.push_back(cbr::display_number(c.output.turn));
     row.emplace_back(c.output.action == 1   ? "kick"
                      : c.output.action == 2 ? "pass"
                      : c.output.action == 0 ? "-"

@@ -104,6 +104,21 @@ TEST(ReviewInteractive, AsksAboutEachConflict) {
   EXPECT_NE(text.find("please answer k, d, s or q"), std::string::npos) << text;
 }
 
+// What a person reads has at most 3 decimals (the file keeps every digit).
+TEST(ReviewInteractive, ACaseReadsWithoutFloatingPointNoise) {
+  CaseBase cb = conflicted();
+  cb.cases[0].inputs[1] = -1.1899999999999977;
+  cb.cases[0].output.turn = -0.0001;
+  const std::string text = describe_case(cb, cb.cases[0]);
+  EXPECT_NE(text.find("O_theta=-1.19 deg"), std::string::npos) << text;
+  EXPECT_NE(text.find(" turn=0 "), std::string::npos) << text;
+  EXPECT_EQ(display_number(58.52000000000001), "58.52");
+  EXPECT_EQ(display_number(117.92), "117.92");
+  EXPECT_EQ(display_number(0.814), "0.814");
+  EXPECT_EQ(display_number(-0.0004), "0");
+  EXPECT_EQ(display_number(1e6), "1000000");
+}
+
 TEST(ReviewInteractive, QuitAndEndOfInputKeepTheRestUnreviewed) {
   CaseBase cb = conflicted();
   std::istringstream quit("d\nq\n");

@@ -128,4 +128,9 @@ void format_case_base(std::ostream& out, const CaseBase& cb);
 // Shortest text that reads back to exactly `v`.
 std::string format_number(double v);
 
+// `v` for a person to read (tacit-casebase show, stats and review): at most 3 decimals, no
+// trailing zeros, no "-0". A file keeps format_number's every digit; an angle stored in
+// degrees reads -1.1899999999999977 there.
+std::string display_number(double v);
+
 }  // namespace tacit::cbr

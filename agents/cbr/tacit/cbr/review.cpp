@@ -78,11 +78,11 @@ ReviewSummary apply_review_policy(CaseBase& cb, ReviewPolicy policy) {
 std::string describe_case(const CaseBase& cb, const Case& c) {
   std::string s = "case " + std::to_string(c.id) + ":";
   for (std::size_t k = 0; k < c.inputs.size && k < cb.inputs.size(); ++k) {
-    s += (k ? ", " : " ") + cb.inputs[k].name + "=" + format_number(c.inputs[k]) + " " +
+    s += (k ? ", " : " ") + cb.inputs[k].name + "=" + display_number(c.inputs[k]) + " " +
          cb.inputs[k].unit;
   }
-  s += " -> forward=" + format_number(c.output.forward) +
-       " strafe=" + format_number(c.output.strafe) + " turn=" + format_number(c.output.turn) +
+  s += " -> forward=" + display_number(c.output.forward) +
+       " strafe=" + display_number(c.output.strafe) + " turn=" + display_number(c.output.turn) +
        " action=" + std::to_string(c.output.action);
   return s;
 }
