@@ -317,6 +317,30 @@ TEST(Front, AnUnknownCommandIsOneLineAndExitTwo) {
   EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
 }
 
+// deploy/tacit eval checks its own flags: one line and exit 2 (a flag with no value was bash's
+// "line 398: 2: --episodes needs a value", exit 1; a bad count came from tacit-eval, then
+// "the run failed", exit 1).
+TEST(Front, EvalFlagsWithoutAValueOrNotANumberAreOneLineAndExitTwo) {
+  LaunchRun run;
+  const std::string scenario = deploy_dir() + "/scenarios/smoke3.yaml";
+  int k = 0;
+  for (const std::vector<std::string>& bad : std::vector<std::vector<std::string>>{
+           {"--episodes"}, {"--episodes", "abc"}, {"--episodes", "0"}, {"--seed", "-3"}}) {
+    std::vector<std::string> argv = {deploy_dir() + "/tacit", "eval", scenario};
+    argv.insert(argv.end(), bad.begin(), bad.end());
+    argv.insert(argv.end(), {"--out", run.dir + "/eval"});
+    if (bad.size() == 1) argv.resize(4);  // the flag last, with nothing after it
+    const std::string log = run.dir + "/front" + std::to_string(k++) + ".log";
+    ChildProcess p(argv, run.env(), log);
+    const auto code = p.wait_for(30s);
+    ASSERT_TRUE(code);
+    const std::string out = read_file(log);
+    EXPECT_EQ(*code, 2) << bad[0] << "\n" << out;
+    EXPECT_EQ(out.rfind("tacit: eval: " + bad[0], 0), 0u) << out;
+    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+  }
+}
+
 // Every process shell: a misspelt flag, or a --log-level spdlog does not know (it silently
 // turned logging off), is one line "<program>: ... (see --help)" and exit 2.
 TEST(Shells, AMisspeltFlagOrAnUnknownLogLevelIsOneLineAndExitTwo) {
