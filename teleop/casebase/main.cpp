@@ -160,9 +160,9 @@ int run_stats(const std::string& path) {
   const auto ranges = cbr::input_ranges(cb);
   for (std::size_t k = 0; k < cb.inputs.size(); ++k) {
     const auto& in = cb.inputs[k];
-    fmt::print("input {}: {} .. {} {}{} (scale {})\n", in.name, cbr::format_number(ranges[k].min),
-               cbr::format_number(ranges[k].max), in.unit, in.angle ? ", angle" : "",
-               cbr::format_number(in.scale));
+    fmt::print("input {}: {} .. {} {}{} (scale {})\n", in.name, cbr::display_number(ranges[k].min),
+               cbr::display_number(ranges[k].max), in.unit, in.angle ? ", angle" : "",
+               cbr::display_number(in.scale));
   }
   for (const auto& p : cb.provenance) fmt::print("log: {}\n", p);
   return 0;
@@ -179,11 +179,14 @@ int run_show(const std::string& path) {
   std::vector<std::vector<std::string>> rows = {header};
   for (const auto& c : cb.cases) {
     std::vector<std::string> row = {std::to_string(c.id)};
-    for (std::size_t k = 0; k < c.inputs.size; ++k) row.push_back(cbr::format_number(c.inputs[k]));
-    row.push_back(cbr::format_number(c.output.forward));
-    row.push_back(cbr::format_number(c.output.strafe));
-    row.push_back(cbr::format_number(c.output.turn));
-    row.push_back(std::to_string(c.output.action));
+    for (std::size_t k = 0; k < c.inputs.size; ++k) row.push_back(cbr::display_number(c.inputs[k]));
+    row.push_back(cbr::display_number(c.output.forward));
+    row.push_back(cbr::display_number(c.output.strafe));
+    row.push_back(cbr::display_number(c.output.turn));
+    row.emplace_back(c.output.action == 1   ? "kick"
+                     : c.output.action == 2 ? "pass"
+                     : c.output.action == 0 ? "-"
+                                            : std::to_string(c.output.action));
     row.emplace_back(cbr::review_flag_name(c.review));
     std::string partners;
     for (auto p : c.conflicts_with) partners += (partners.empty() ? "" : ";") + std::to_string(p);

@@ -186,6 +186,36 @@ TEST(Launch, BadScenarioIsOneClearLineAndExitTwo) {
   EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
 }
 
+// A misspelt flag is the sim's one line and exit 2 before any agent starts (it was CLI11's two
+// lines, exit 109, after three agents had started and were stopped again).
+TEST(Launch, AMisspeltFlagIsOneLineAndExitTwoBeforeAnythingStarts) {
+  LaunchRun run;
+  auto launch = run.launch("smoke3.yaml", {"--log-levl", "warn"});
+  const auto code = launch->wait_for(30s);
+  ASSERT_TRUE(code);
+  EXPECT_EQ(*code, 2) << run.log();
+  const std::string out = run.log();
+  EXPECT_EQ(out.rfind("tacit-sim: ", 0), 0u) << out;
+  EXPECT_NE(out.find("--log-levl"), std::string::npos) << out;
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+  EXPECT_EQ(out.find("agent r1"), std::string::npos) << "an agent started\n" << out;
+}
+
+// The sim's summary line names the localisation errors only when they were measured
+// (--score-localisation): "pose_error_cm=-1.0" read as a figure.
+TEST(Launch, TheSummaryLineHasNoLocalisationErrorsThatWereNotMeasured) {
+  LaunchRun run;
+  auto launch = run.launch("smoke3.yaml", {"--log-level", "warn"});
+  const auto code = launch->wait_for(120s);
+  ASSERT_TRUE(code) << run.log();
+  ASSERT_EQ(*code, 0) << run.log();
+  const std::string out = run.log();
+  const auto line = out.find("episodes=1 goals=");
+  ASSERT_NE(line, std::string::npos) << out;
+  EXPECT_EQ(out.find("pose_error_cm", line), std::string::npos) << out;
+  EXPECT_EQ(out.find("heading_error_deg", line), std::string::npos) << out;
+}
+
 // Runs one behaviour-alone scenario through the launcher and returns its report's episode
 // and goal counts (a goal: the scenario's objective reached).
 struct Counts {
@@ -246,6 +276,102 @@ TEST(Eval, ReportsSeededEpisodesWithoutRestartingProcesses) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << csv;  // header + 3 episodes
   EXPECT_NE(read_file(out + "/report.json").find("\"episodes\": 3"), std::string::npos);
   EXPECT_EQ(processes_left_with_env(run.domain_entry()), "") << "a process outlived the eval";
+}
+
+// An agent refusing its configuration ends `deploy/tacit eval` at once: exit 2 and one line
+// with the agent's reason (it was a minute's wait for the sim, then "the sim bridge never
+// became ready (is it running with --controlled ...?)", exit 1, the reason in launch.log).
+TEST(Eval, AnAgentRefusingItsConfigEndsTheEvalAtOnceWithItsReason) {
+  LaunchRun run;
+  std::string scenario = read_file(deploy_dir() + "/scenarios/smoke3.yaml");
+  const std::string config = "agents/placeholder_defender.yaml";
+  const std::string missing = run.dir + "/no_such_agent.yaml";
+  scenario.replace(scenario.find(config), config.size(), missing);
+  const std::string path = run.dir + "/bad_agent.yaml";
+  std::ofstream(path) << scenario;
+  const auto start = std::chrono::steady_clock::now();
+  ChildProcess eval(
+      {deploy_dir() + "/tacit", "eval", path, "--episodes", "2", "--out", run.dir + "/eval"},
+      run.env(), run.dir + "/eval.log");
+  const auto code = eval.wait_for(50s);
+  ASSERT_TRUE(code) << "eval still waiting after 50 s\n" << read_file(run.dir + "/eval.log");
+  EXPECT_EQ(*code, 2) << read_file(run.dir + "/eval.log");
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 30s);
+  const std::string out = read_file(run.dir + "/eval.log");
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+  EXPECT_EQ(out.rfind("tacit: eval: the run failed: tacit-agent: ", 0), 0u) << out;
+  EXPECT_NE(out.find(missing + ": no such file"), std::string::npos) << out;
+  EXPECT_EQ(processes_left_with_env(run.domain_entry()), "") << "a process outlived the eval";
+}
+
+// deploy/tacit with an unknown command: one line naming it and exit 2 (it printed the whole
+// usage, 40 lines, on stderr).
+TEST(Front, AnUnknownCommandIsOneLineAndExitTwo) {
+  LaunchRun run;
+  ChildProcess p({deploy_dir() + "/tacit", "evall"}, run.env(), run.dir + "/front.log");
+  const auto code = p.wait_for(30s);
+  ASSERT_TRUE(code);
+  EXPECT_EQ(*code, 2);
+  const std::string out = read_file(run.dir + "/front.log");
+  EXPECT_EQ(out.rfind("tacit: unknown command 'evall'", 0), 0u) << out;
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+}
+
+// deploy/tacit eval checks its own flags: one line and exit 2 (a flag with no value was bash's
+// "line 398: 2: --episodes needs a value", exit 1; a bad count came from tacit-eval, then
+// "the run failed", exit 1).
+TEST(Front, EvalFlagsWithoutAValueOrNotANumberAreOneLineAndExitTwo) {
+  LaunchRun run;
+  const std::string scenario = deploy_dir() + "/scenarios/smoke3.yaml";
+  int k = 0;
+  for (const std::vector<std::string>& bad : std::vector<std::vector<std::string>>{
+           {"--episodes"}, {"--episodes", "abc"}, {"--episodes", "0"}, {"--seed", "-3"}}) {
+    std::vector<std::string> argv = {deploy_dir() + "/tacit", "eval", scenario};
+    argv.insert(argv.end(), bad.begin(), bad.end());
+    argv.insert(argv.end(), {"--out", run.dir + "/eval"});
+    if (bad.size() == 1) argv.resize(4);  // the flag last, with nothing after it
+    const std::string log = run.dir + "/front" + std::to_string(k++) + ".log";
+    ChildProcess p(argv, run.env(), log);
+    const auto code = p.wait_for(30s);
+    ASSERT_TRUE(code);
+    const std::string out = read_file(log);
+    EXPECT_EQ(*code, 2) << bad[0] << "\n" << out;
+    EXPECT_EQ(out.rfind("tacit: eval: " + bad[0], 0), 0u) << out;
+    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+  }
+}
+
+// Every process shell: a misspelt flag, or a --log-level spdlog does not know (it silently
+// turned logging off), is one line "<program>: ... (see --help)" and exit 2.
+TEST(Shells, AMisspeltFlagOrAnUnknownLogLevelIsOneLineAndExitTwo) {
+  LaunchRun run;
+  const std::string scenario = deploy_dir() + "/scenarios/smoke3.yaml";
+  const std::string config = deploy_dir() + "/agents/placeholder_attacker.yaml";
+  const std::vector<std::vector<std::string>> shells = {
+      {"tacit-sim", "--scenario", scenario},
+      {"tacit-eval", "--scenario", scenario},
+      {"tacit-agent", "--robot", "r1", "--team", "blue", "--config", config},
+      {"tacit-teleop", "--robot", "r1", "--behavior", "get_object"},
+      {"tacit-viewer", "--headless"},
+  };
+  int k = 0;
+  for (const auto& shell : shells) {
+    for (const std::vector<std::string>& bad :
+         {std::vector<std::string>{"--log-levl", "warn"}, {"--log-level", "verbose"}}) {
+      std::vector<std::string> argv = {build_dir() + "/bin/" + shell[0]};
+      argv.insert(argv.end(), shell.begin() + 1, shell.end());
+      argv.insert(argv.end(), bad.begin(), bad.end());
+      const std::string log = run.dir + "/shell" + std::to_string(k++) + ".log";
+      ChildProcess p(argv, run.env(), log);
+      const auto code = p.wait_for(30s);
+      ASSERT_TRUE(code) << shell[0] << " " << bad[0] << " did not exit";
+      const std::string out = read_file(log);
+      EXPECT_EQ(*code, 2) << shell[0] << " " << bad[0] << "\n" << out;
+      EXPECT_EQ(out.rfind(shell[0] + ": ", 0), 0u) << out;
+      EXPECT_NE(out.find(bad[1] == "warn" ? "--log-levl" : "verbose"), std::string::npos) << out;
+      EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+    }
+  }
 }
 
 TEST(Agent, BadConfigAndFlagsExitTwo) {
