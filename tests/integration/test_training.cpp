@@ -273,6 +273,23 @@ struct Terminal {
   }
 };
 
+// Types "w" on the trainer's terminal until a forward command in training mode reaches the
+// robot's reader; false if none has within `timeout`.
+template <typename Reader>
+bool drives_forward(const Terminal& terminal, Reader& teleop_in,
+                    std::chrono::milliseconds timeout) {
+  bool forward = false;
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!forward && std::chrono::steady_clock::now() < deadline) {
+    terminal.type("w");
+    std::this_thread::sleep_for(50ms);
+    teleop_in.take([&](const msg::TeleopCommand& c) {
+      forward = forward || (c.training() && c.forward() > 0.9f);
+    });
+  }
+  return forward;
+}
+
 // The keyboard trainer whose robot never listens exits 1 like the joystick's, and leaves the
 // terminal as it found it.
 TEST(Training, AKeyboardWhoseRobotNeverListensExitsNonZeroAndRestoresTheTerminal) {
@@ -308,16 +325,8 @@ TEST(Training, AKeyboardTrainerSaysWhenItsRobotListensAndWhenItStops) {
   auto teleop_in = robot.reader(topics::kTeleop, "r1");
   ASSERT_TRUE(run.teleop_says(*teleop, "robot r1's agent is listening", 30s))
       << read_file(run.teleop_log());
-  bool forward = false;
-  const auto deadline = std::chrono::steady_clock::now() + 20s;
-  while (!forward && std::chrono::steady_clock::now() < deadline) {
-    terminal.type("w");
-    std::this_thread::sleep_for(50ms);
-    teleop_in->take([&](const msg::TeleopCommand& c) {
-      forward = forward || (c.training() && c.forward() > 0.9f);
-    });
-  }
-  EXPECT_TRUE(forward) << "no forward command reached the robot\n" << read_file(run.teleop_log());
+  EXPECT_TRUE(drives_forward(terminal, *teleop_in, 20s)) << "no forward command reached the robot\n"
+                                                         << read_file(run.teleop_log());
   robot.close(teleop_in);
   EXPECT_TRUE(run.teleop_says(
       *teleop,
@@ -342,17 +351,9 @@ TEST(Training, AKeyboardTrainerHungUpRestoresTheTerminalAndStopsItsRobot) {
   auto teleop = run.teleop({"--behavior", "get_object", "--source", "keyboard", "--log",
                             run.dir + "/g.csv", "--wait-for-robot-s", "120"},
                            terminal.slave);
-  bool forward = false;
   msg::TeleopCommand last;
-  const auto deadline = std::chrono::steady_clock::now() + 30s;
-  while (!forward && std::chrono::steady_clock::now() < deadline) {
-    terminal.type("w");
-    std::this_thread::sleep_for(50ms);
-    teleop_in->take([&](const msg::TeleopCommand& c) {
-      forward = forward || (c.training() && c.forward() > 0.9f);
-    });
-  }
-  ASSERT_TRUE(forward) << "no forward command reached the robot\n" << read_file(run.teleop_log());
+  ASSERT_TRUE(drives_forward(terminal, *teleop_in, 30s)) << "no forward command reached the robot\n"
+                                                         << read_file(run.teleop_log());
   ASSERT_TRUE(terminal.raw());
   teleop->signal(SIGHUP);
   const auto code = teleop->wait_for(20s);
