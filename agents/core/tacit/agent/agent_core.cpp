@@ -100,10 +100,9 @@ bool AgentCore::contact_plausible() const {
 }
 
 void AgentCore::constrain_ball(const Perception& perception) {
-  const auto& p = config_.localization;
-  if (!(p.ball_in_play_weight < 1.0)) return;
-  // Held, the ball is at the nose. (A ball seen further off was tried too: its sighting's
-  // error needs a tolerance that leaves the constraint little to exclude; no gain measured.)
+  // (Off unless localization.ball_in_play_weight < 1: the filter checks.) Held, the ball is at the
+  // nose. (A ball seen further off was tried too: its sighting's error needs a tolerance that
+  // leaves the constraint little to exclude; no gain measured.)
   if (perception.holding_ball) filter_.constrain_ball({world_model::kHeldBallAhead_m, 0.0});
 }
 

@@ -333,14 +333,8 @@ void ParticleFilter::correct(std::span<const LandmarkObservation> observations) 
   const int used = log_likelihood(observations, x_, y_, theta_, 0, n, loglik_);
   if (used == 0) return;
 
-  // Posterior log-weights, normalised stably (log-sum-exp).
   log_w_ += loglik_;
-  const float top = log_w_.maxCoeff();
-  w_ = (log_w_ - top).exp();
-  const float sum = w_.sum();  // >= 1: the top particle contributes exp(0)
-  const float log_norm = top + std::log(sum);
-  log_w_ -= log_norm;
-  w_ *= 1.0f / sum;
+  const float log_norm = normalise_weights();
 
   // log_norm = log sum_i w_prev_i L_i: the (weighted) mean likelihood of this scan. The
   // augmented-MCL averages use it per observation so scans with more landmarks compare.
@@ -353,8 +347,7 @@ void ParticleFilter::correct(std::span<const LandmarkObservation> observations) 
   const int num_injected =
       std::min(n, static_cast<int>(inject * n + static_cast<double>(uniform01())));
 
-  const float ess = 1.0f / w_.square().sum();
-  if (num_injected > 0 || ess < static_cast<float>(params_.resample_ess_fraction * n)) {
+  if (num_injected > 0 || degenerate()) {
     resample(num_injected, log_norm, observations);
   }
 }
@@ -404,11 +397,25 @@ void ParticleFilter::resample(int num_injected, float log_mean_likelihood,
     set_uniform_weights();
     return;
   }
+  normalise_weights();
+}
+
+// Posterior log-weights normalised stably (log-sum-exp), w_ = exp(log_w_); returns the log
+// of the normaliser.
+float ParticleFilter::normalise_weights() {
   const float top = log_w_.maxCoeff();
   w_ = (log_w_ - top).exp();
-  const float sum = w_.sum();
-  log_w_ -= top + std::log(sum);
+  const float sum = w_.sum();  // >= 1: the top particle contributes exp(0)
+  const float log_norm = top + std::log(sum);
+  log_w_ -= log_norm;
   w_ *= 1.0f / sum;
+  return log_norm;
+}
+
+// The effective sample size is below resample_ess_fraction of the particles.
+bool ParticleFilter::degenerate() const {
+  const float ess = 1.0f / w_.square().sum();
+  return ess < static_cast<float>(params_.resample_ess_fraction * size());
 }
 
 // ---------------------------------------------------------------------------------------
@@ -445,13 +452,8 @@ void ParticleFilter::constrain_ball(const Vec2& ball, double tolerance_m) {
   }
   if (loglik_.maxCoeff() < 0.0f) return;  // none does: the sighting, not the pose, is off
   log_w_ += loglik_;
-  const float top = log_w_.maxCoeff();
-  w_ = (log_w_ - top).exp();
-  const float sum = w_.sum();
-  log_w_ -= top + std::log(sum);
-  w_ *= 1.0f / sum;
-  const float ess = 1.0f / w_.square().sum();
-  if (ess < static_cast<float>(params_.resample_ess_fraction * n)) resample(0, 0.0f, {});
+  normalise_weights();
+  if (degenerate()) resample(0, 0.0f, {});
 }
 
 // ---------------------------------------------------------------------------------------

@@ -126,6 +126,8 @@ class ParticleFilter {
                      Eigen::Index count, Eigen::ArrayXf& out);
   // Low-variance resampling of size() - num_injected particles plus num_injected uniform
   // ones, which are weighed by the current observations relative to the mean likelihood.
+  float normalise_weights();  // log-sum-exp over log_w_, sets w_; returns the log normaliser
+  bool degenerate() const;    // effective sample size under resample_ess_fraction
   void resample(int num_injected, float log_mean_likelihood,
                 std::span<const LandmarkObservation> observations);
   void set_uniform_weights();
